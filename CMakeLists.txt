@@ -16,6 +16,9 @@ option(SPECTRA_BUILD_BENCH "Build the benchmarks" ON)
 # instruction the machine has; turn this off to build portable binaries.
 option(SPECTRA_NATIVE_ARCH "Optimise for the build machine's CPU (-march=native)" ON)
 option(SPECTRA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# scripts/test turns this off: the suites check results, not speed, and one LTO link per test
+# binary (~60 of them) was most of a fresh CI run's time on 2 cores.
+option(SPECTRA_LTO "Link-time optimisation in Release builds" ON)
 
 if(SPECTRA_NATIVE_ARCH)
   add_compile_options(-march=native)
@@ -27,7 +30,7 @@ add_compile_options(-fno-math-errno)
 # splats) across files; measured on the Cornell box benchmark.
 include(CheckIPOSupported)
 check_ipo_supported(RESULT SPECTRA_HAVE_IPO OUTPUT _ipo_message LANGUAGES CXX)
-if(SPECTRA_HAVE_IPO AND CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT SPECTRA_SANITIZE)
+if(SPECTRA_LTO AND SPECTRA_HAVE_IPO AND CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT SPECTRA_SANITIZE)
   set(CMAKE_INTERPROCEDURAL_OPTIMIZATION ON)
 endif()
 if(SPECTRA_SANITIZE)
