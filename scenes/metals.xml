@@ -35,14 +35,17 @@
     <bsdf type="conductor" id="copper"><string name="material" value="Cu"/></bsdf>
     <bsdf type="roughconductor" id="rough_gold">
         <string name="material" value="Au"/>
+        <string name="distribution" value="ggx"/>
         <float name="alpha" value="$alpha"/>
     </bsdf>
     <bsdf type="roughconductor" id="rough_silver">
         <string name="material" value="Ag"/>
+        <string name="distribution" value="ggx"/>
         <float name="alpha" value="$alpha"/>
     </bsdf>
     <bsdf type="roughconductor" id="rough_copper">
         <string name="material" value="Cu"/>
+        <string name="distribution" value="ggx"/>
         <float name="alpha" value="$alpha"/>
     </bsdf>
 

@@ -111,7 +111,7 @@ TEST(Reciprocity, Diffuse) {
 TEST(Reciprocity, TwosidedOnBothSides) {
   std::shared_ptr<const Bsdf> front = make_diffuse_bsdf(make_uniform_spectrum(0.7f));
   std::shared_ptr<const Bsdf> back = build_roughconductor_bsdf(
-      node_of(R"(<bsdf type="roughconductor"><string name="material" value="Cu"/><float name="alpha" value="0.3"/></bsdf>)"));
+      node_of(R"(<bsdf type="roughconductor"><string name="distribution" value="ggx"/><string name="material" value="Cu"/><float name="alpha" value="0.3"/></bsdf>)"));
   const auto b = make_twosided_bsdf(front, back);
   const Counts c = check_reciprocity(*b, {});
   EXPECT_GT(c.reflection, 6000);  // both hemispheres
@@ -120,9 +120,9 @@ TEST(Reciprocity, TwosidedOnBothSides) {
 
 TEST(Reciprocity, RoughConductor) {
   for (const char* xml :
-       {R"(<bsdf type="roughconductor"><string name="material" value="Au"/><float name="alpha" value="0.25"/></bsdf>)",
-        R"(<bsdf type="roughconductor"><string name="material" value="Al"/><float name="alpha_u" value="0.08"/><float name="alpha_v" value="0.6"/></bsdf>)",
-        R"(<bsdf type="roughconductor"><float name="alpha" value="1.0"/></bsdf>)",
+       {R"(<bsdf type="roughconductor"><string name="distribution" value="ggx"/><string name="material" value="Au"/><float name="alpha" value="0.25"/></bsdf>)",
+        R"(<bsdf type="roughconductor"><string name="distribution" value="ggx"/><string name="material" value="Al"/><float name="alpha_u" value="0.08"/><float name="alpha_v" value="0.6"/></bsdf>)",
+        R"(<bsdf type="roughconductor"><string name="distribution" value="ggx"/><float name="alpha" value="1.0"/></bsdf>)",
         R"(<bsdf type="roughconductor"><string name="distribution" value="beckmann"/><float name="alpha_u" value="0.2"/><float name="alpha_v" value="0.5"/></bsdf>)"}) {
     const auto b = build_roughconductor_bsdf(node_of(xml));
     const Counts c = check_reciprocity(*b, {});
@@ -137,11 +137,11 @@ TEST(Reciprocity, RoughDielectricWithTheIndexSquaredRelation) {
     Sides sides;
   };
   const Case cases[] = {
-      {R"(<bsdf type="roughdielectric"><float name="int_ior" value="1.5"/><float name="ext_ior" value="1"/><float name="alpha" value="0.3"/></bsdf>)",
+      {R"(<bsdf type="roughdielectric"><string name="distribution" value="ggx"/><float name="int_ior" value="1.5"/><float name="ext_ior" value="1"/><float name="alpha" value="0.3"/></bsdf>)",
        {1.0, 1.5}},
-      {R"(<bsdf type="roughdielectric"><float name="int_ior" value="1.5"/><float name="ext_ior" value="1.33"/><float name="alpha_u" value="0.1"/><float name="alpha_v" value="0.7"/></bsdf>)",
+      {R"(<bsdf type="roughdielectric"><string name="distribution" value="ggx"/><float name="int_ior" value="1.5"/><float name="ext_ior" value="1.33"/><float name="alpha_u" value="0.1"/><float name="alpha_v" value="0.7"/></bsdf>)",
        {1.33, 1.5}},
-      {R"(<bsdf type="roughdielectric"><float name="int_ior" value="1.2"/><float name="ext_ior" value="2.0"/><float name="alpha" value="0.8"/></bsdf>)",
+      {R"(<bsdf type="roughdielectric"><string name="distribution" value="ggx"/><float name="int_ior" value="1.2"/><float name="ext_ior" value="2.0"/><float name="alpha" value="0.8"/></bsdf>)",
        {2.0, 1.2}},
       {R"(<bsdf type="roughdielectric"><string name="distribution" value="beckmann"/><float name="alpha" value="0.4"/></bsdf>)",
        {1.000277, 1.5046}},  // Mitsuba's default indices

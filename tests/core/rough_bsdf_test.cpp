@@ -350,10 +350,12 @@ TEST(Furnace, RoughSpheresUnderConstantSky) {
   // (through the path integrator's light sampling, MIS and BSDF sampling). A rough glass sphere
   // loses a little at each of its interactions and must stay below the sky.
   const auto metal = test::sphere_under_sky(
-      R"(<bsdf type="roughconductor"><float name="alpha" value="0.6"/></bsdf>)", false, 10);
+      R"(<bsdf type="roughconductor"><string name="distribution" value="ggx"/><float name="alpha" value="0.6"/></bsdf>)",
+      false, 10);
   const double e = albedo(*rough_metal(0.6f, 0.6f), direction_at(8.0)).total[0];
   const auto glass = test::sphere_under_sky(
-      R"(<bsdf type="roughdielectric"><float name="alpha" value="0.3"/><float name="int_ior" value="1.5"/></bsdf>)",
+      R"(<bsdf type="roughdielectric"><string name="distribution" value="ggx"/><float name="alpha" value="0.3"/>
+          <float name="int_ior" value="1.5"/></bsdf>)",
       false, 100);
   std::printf("rough mirror sphere: centre/sky %.4f (albedo at 8 deg %.4f); rough glass sphere: centre/sky %.4f\n",
               metal.centre.y / metal.corners.y, e, glass.centre.y / glass.corners.y);

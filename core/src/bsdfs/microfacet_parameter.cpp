@@ -26,7 +26,7 @@ float roughness(const SceneNode& node, const std::string& name) {
 }  // namespace
 
 MicrofacetDistribution microfacet_parameter(const SceneNode& node) {
-  const std::string distribution = node.get_string("distribution", "ggx");
+  const std::string distribution = node.get_string("distribution", "beckmann");
   if (distribution != "ggx" && distribution != "beckmann") {
     const Property* p = node.find("distribution");
     throw SceneError(p ? p->loc : node.loc, node.describe() + ": parameter 'distribution': '" + distribution +

@@ -1,10 +1,11 @@
 #pragma once
 // Reads the microfacet parameters shared by `roughconductor` and `roughdielectric`, with
-// Mitsuba 3's names and defaults:
+// Mitsuba 3's names and defaults (Beckmann, as Mitsuba 3.9's plugins, so a scene that omits
+// `distribution` renders as it does in Mitsuba):
 //
 // | parameter        | type    | default | meaning                                             |
 // |------------------|---------|---------|-----------------------------------------------------|
-// | distribution     | string  | ggx     | "ggx" or "beckmann" (microfacet.h)                  |
+// | distribution     | string  | beckmann | "beckmann" or "ggx" (microfacet.h)                 |
 // | alpha            | float   | 0.1     | isotropic roughness (≥ 0, raised to 1e-4)           |
 // | alpha_u, alpha_v | float   | —       | anisotropic roughness along the tangent / bitangent; both or neither, not with alpha |
 // | sample_visible   | boolean | true    | GGX: sample visible normals (Heitz 2018) or D(m) cos θm; Beckmann always samples D(m) cos θm |

@@ -1,6 +1,6 @@
 #pragma once
 // `roughconductor`: a rough metal, as Mitsuba 3's `roughconductor` plugin. A microfacet BRDF
-// (GGX by default, or Beckmann; microfacet.h)
+// (Beckmann by default, as Mitsuba 3, or GGX; microfacet.h)
 // (Cook & Torrance 1982; Walter et al. 2007, "Microfacet Models for Refraction through Rough
 // Surfaces", eq. 20):
 //
@@ -23,7 +23,7 @@
 // | eta                  | spectrum, float      | 0       | real part n(λ) of the index (instead of material) |
 // | k                    | spectrum, float      | 1       | imaginary part k(λ) ≥ 0 (instead of material) |
 // | specular_reflectance | spectrum, rgb, float | 1       | factor in [0, 1] (not physical, as Mitsuba) |
-// | distribution         | string               | ggx     | ggx or beckmann (microfacet.h)              |
+// | distribution         | string               | beckmann | beckmann (as Mitsuba 3) or ggx (microfacet.h) |
 // | alpha                | float                | 0.1     | isotropic roughness (≥ 0; raised to 1e-4)   |
 // | alpha_u, alpha_v     | float                | —       | anisotropic roughness along the tangent and bitangent, instead of alpha |
 // | sample_visible       | boolean              | true    | GGX: sample visible normals (false: D(m) cos θm); Beckmann samples D(m) cos θm |

@@ -1,10 +1,10 @@
 #pragma once
 // `roughdielectric`: a rough interface between two dielectrics (frosted glass), as Mitsuba 3's
 // `roughdielectric` plugin, after Walter et al. 2007, "Microfacet Models for Refraction through
-// Rough Surfaces" (EGSR), with GGX (default) or Beckmann microfacets (microfacet.h). The normal
-// points into the exterior; wi may be on either side, and η_rel = n_o / n_i is the index of the
-// side of wo over the side of wi. With the generalized
-// half vector (Walter eq. 13 and 16; flipped so that h.z > 0)
+// Rough Surfaces" (EGSR), with Beckmann (default, as Mitsuba 3) or GGX microfacets
+// (microfacet.h). The normal points into the exterior; wi may be on either side, and
+// η_rel = n_o / n_i is the index of the side of wo over the side of wi. With the generalized half
+// vector (Walter eq. 13 and 16; flipped so that h.z > 0)
 //
 //   h = ±(wi + wo) / ‖·‖ for reflection,   h = ±(wi + η_rel wo) / ‖·‖ for refraction,
 //
@@ -43,7 +43,7 @@
 // | ext_ior                | float or string      | air (1.000277) | exterior index, same forms      |
 // | specular_reflectance   | spectrum, rgb, float | 1              | factor on reflection, in [0, 1] (not physical, as Mitsuba) |
 // | specular_transmittance | spectrum, rgb, float | 1              | factor on refraction, in [0, 1] |
-// | distribution           | string               | ggx            | ggx or beckmann (microfacet.h)  |
+// | distribution           | string               | beckmann       | beckmann (as Mitsuba 3) or ggx (microfacet.h) |
 // | alpha                  | float                | 0.1            | isotropic roughness (≥ 0; raised to 1e-4) |
 // | alpha_u, alpha_v       | float                | —              | anisotropic roughness, instead of alpha |
 // | sample_visible         | boolean              | true           | GGX: sample visible normals (false: D(m) cos θm); Beckmann samples D(m) cos θm |
