@@ -16,6 +16,7 @@
 #include <random>
 #include <vector>
 
+#include "bsdf_test_helpers.h"
 #include "spectra/bsdfs/conductor.h"
 #include "spectra/bsdfs/diffuse.h"
 #include "spectra/bsdfs/dielectric.h"
@@ -30,13 +31,9 @@
 namespace spectra {
 namespace {
 
-const SurfaceInteraction kSi{};
+using test::bsdf_node;
 
-const SceneNode& node_of(const std::string& bsdf_xml) {
-  static std::vector<SceneDescription> keep;  // nodes live as long as their description
-  keep.push_back(parse_scene_description("<scene version=\"3.0.0\">" + bsdf_xml + "</scene>", "inline.xml"));
-  return *keep.back().root->children.at(0);
-}
+const SurfaceInteraction kSi{};
 
 Vec3 uniform_sphere(std::mt19937_64& rng) {
   std::uniform_real_distribution<double> U(0.0, 1.0);
@@ -111,7 +108,7 @@ TEST(Reciprocity, Diffuse) {
 TEST(Reciprocity, TwosidedOnBothSides) {
   std::shared_ptr<const Bsdf> front = make_diffuse_bsdf(make_uniform_spectrum(0.7f));
   std::shared_ptr<const Bsdf> back = build_roughconductor_bsdf(
-      node_of(R"(<bsdf type="roughconductor"><string name="distribution" value="ggx"/><string name="material" value="Cu"/><float name="alpha" value="0.3"/></bsdf>)"));
+      bsdf_node(R"(<bsdf type="roughconductor"><string name="distribution" value="ggx"/><string name="material" value="Cu"/><float name="alpha" value="0.3"/></bsdf>)"));
   const auto b = make_twosided_bsdf(front, back);
   const Counts c = check_reciprocity(*b, {});
   EXPECT_GT(c.reflection, 6000);  // both hemispheres
@@ -124,7 +121,7 @@ TEST(Reciprocity, RoughConductor) {
         R"(<bsdf type="roughconductor"><string name="distribution" value="ggx"/><string name="material" value="Al"/><float name="alpha_u" value="0.08"/><float name="alpha_v" value="0.6"/></bsdf>)",
         R"(<bsdf type="roughconductor"><string name="distribution" value="ggx"/><float name="alpha" value="1.0"/></bsdf>)",
         R"(<bsdf type="roughconductor"><string name="distribution" value="beckmann"/><float name="alpha_u" value="0.2"/><float name="alpha_v" value="0.5"/></bsdf>)"}) {
-    const auto b = build_roughconductor_bsdf(node_of(xml));
+    const auto b = build_roughconductor_bsdf(bsdf_node(xml));
     const Counts c = check_reciprocity(*b, {});
     EXPECT_GT(c.reflection, 1000) << xml;
     EXPECT_EQ(c.transmission, 0);
@@ -147,7 +144,7 @@ TEST(Reciprocity, RoughDielectricWithTheIndexSquaredRelation) {
        {1.000277, 1.5046}},  // Mitsuba's default indices
   };
   for (const Case& k : cases) {
-    const auto b = build_roughdielectric_bsdf(node_of(k.xml));
+    const auto b = build_roughdielectric_bsdf(bsdf_node(k.xml));
     const Counts c = check_reciprocity(*b, k.sides);
     EXPECT_GT(c.reflection, 500) << k.xml;
     EXPECT_GT(c.transmission, 500) << k.xml;
@@ -181,7 +178,7 @@ TEST(Reciprocity, RefractionIsNotPlainSymmetry) {
 }
 
 TEST(Reciprocity, Morpho) {
-  const auto b = build_morpho_bsdf(node_of(R"(<bsdf type="morpho"/>)"));
+  const auto b = build_morpho_bsdf(bsdf_node(R"(<bsdf type="morpho"/>)"));
   EXPECT_GT(check_reciprocity(*b, {}).reflection, 1000);
 }
 
@@ -189,9 +186,9 @@ TEST(Reciprocity, DeltaBsdfsEvaluateToZero) {
   // A delta lobe has no density: eval is 0 for every pair, which is trivially reciprocal; check
   // it also for the exact mirror and refraction pairs.
   const std::unique_ptr<Bsdf> deltas[] = {
-      build_conductor_bsdf(node_of(R"(<bsdf type="conductor"><string name="material" value="Au"/></bsdf>)")),
-      build_dielectric_bsdf(node_of(R"(<bsdf type="dielectric"/>)")),
-      build_thinfilm_bsdf(node_of(
+      build_conductor_bsdf(bsdf_node(R"(<bsdf type="conductor"><string name="material" value="Au"/></bsdf>)")),
+      build_dielectric_bsdf(bsdf_node(R"(<bsdf type="dielectric"/>)")),
+      build_thinfilm_bsdf(bsdf_node(
           R"(<bsdf type="thinfilm"><float name="thickness" value="300"/><boolean name="thin_walled" value="true"/></bsdf>)")),
   };
   std::mt19937_64 rng(5);

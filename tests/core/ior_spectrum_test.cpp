@@ -11,6 +11,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "bsdf_test_helpers.h"
 #include "render_helpers.h"
 #include "spectra/bsdfs/dielectric.h"
 #include "spectra/bsdfs/thindielectric.h"
@@ -19,13 +20,9 @@
 namespace spectra {
 namespace {
 
-const SurfaceInteraction kSi{};
+using test::bsdf_node;
 
-std::shared_ptr<const SceneNode> first_bsdf(const std::string& bsdf_xml) {
-  static std::vector<SceneDescription> keep;  // nodes live as long as their description
-  keep.push_back(parse_scene_description("<scene version=\"3.0.0\">" + bsdf_xml + "</scene>", "inline.xml"));
-  return keep.back().root->children.at(0);
-}
+const SurfaceInteraction kSi{};
 
 double sellmeier_n(double lambda_nm, const double (&B)[3], const double (&C)[3]) {
   const double l2 = (lambda_nm / 1000) * (lambda_nm / 1000);
@@ -39,7 +36,7 @@ double sellmeier_n(double lambda_nm, const double (&B)[3], const double (&C)[3])
 // n(λ) can be read back at all four wavelengths at once. Returns max |n_read − n_expected|.
 double max_index_error(const std::string& ior_xml, const std::function<double(double)>& expected_n,
                        bool expect_dispersive = true) {
-  const auto bsdf = build_thindielectric_bsdf(*first_bsdf(
+  const auto bsdf = build_thindielectric_bsdf(bsdf_node(
       "<bsdf type=\"thindielectric\">" + ior_xml + "<float name=\"ext_ior\" value=\"1\"/></bsdf>"));
   double worst = 0;
   for (float u : {0.0f, 0.11f, 0.23f, 0.37f, 0.49f, 0.61f, 0.83f, 0.97f}) {
@@ -53,7 +50,7 @@ double max_index_error(const std::string& ior_xml, const std::function<double(do
     }
   }
   // A dispersive index must split a refracting `dielectric` path, a constant one must not.
-  const auto glass = build_dielectric_bsdf(*first_bsdf("<bsdf type=\"dielectric\">" + ior_xml + "</bsdf>"));
+  const auto glass = build_dielectric_bsdf(bsdf_node("<bsdf type=\"dielectric\">" + ior_xml + "</bsdf>"));
   SampledWavelengths w = SampledWavelengths::sample(0.3f);
   EXPECT_TRUE(glass->sample(kSi, Vec3(0.3f, 0, 0.9539392f), 0.999f, Vec2(0.5f, 0.5f), w));
   EXPECT_EQ(w.secondary_terminated(), expect_dispersive) << ior_xml;

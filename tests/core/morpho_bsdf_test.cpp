@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <random>
 
+#include "bsdf_test_helpers.h"
 #include "chi2.h"
 #include "render_helpers.h"
 #include "spectra/bsdfs/morpho.h"
@@ -18,13 +19,10 @@
 namespace spectra {
 namespace {
 
+using test::direction_at;
+
 constexpr double kPiD = 3.14159265358979323846;
 const SurfaceInteraction kSi{};
-
-Vec3 direction_at(double theta_degrees, double phi_degrees) {
-  const double t = theta_degrees * kPiD / 180, p = phi_degrees * kPiD / 180;
-  return Vec3(float(std::sin(t) * std::cos(p)), float(std::sin(t) * std::sin(p)), float(std::cos(t)));
-}
 
 // Hero wavelengths starting at lambda_nm (uniform sampling puts the others 117.5 nm apart).
 SampledWavelengths wavelengths_from(double lambda_nm) {

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "bsdf_test_helpers.h"
 #include "chi2.h"
 #include "render_helpers.h"
 #include "spectra/bsdfs/plastic.h"
@@ -21,24 +22,11 @@
 namespace spectra {
 namespace {
 
+using test::direction_at;
+using test::fresnel_reference;
+
 constexpr double kPi = 3.14159265358979323846;
 const SurfaceInteraction kSi{};
-
-Vec3 direction_at(double theta_degrees, double phi_degrees = 30.0) {
-  const double t = theta_degrees * kPi / 180, p = phi_degrees * kPi / 180;
-  return Vec3(float(std::sin(t) * std::cos(p)), float(std::sin(t) * std::sin(p)), float(std::cos(t)));
-}
-
-// Unpolarised reflectance of a smooth interface n1 → n2 at incidence cos θi; 1 beyond the
-// critical angle.
-double fresnel_reference(double n1, double n2, double cos_i) {
-  const double sin_i = std::sqrt(std::max(0.0, 1 - cos_i * cos_i)), sin_t = n1 / n2 * sin_i;
-  if (sin_t >= 1) return 1.0;
-  const double cos_t = std::sqrt(1 - sin_t * sin_t);
-  const double rs = (n1 * cos_i - n2 * cos_t) / (n1 * cos_i + n2 * cos_t);
-  const double rp = (n2 * cos_i - n1 * cos_t) / (n2 * cos_i + n1 * cos_t);
-  return 0.5 * (rs * rs + rp * rp);
-}
 
 // 2∫₀¹ F(μ) μ dμ for light going n1 → n2, split at the critical angle (F has a kink there).
 double diffuse_fresnel_integral(double n1, double n2) {

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <random>
 
+#include "bsdf_test_helpers.h"
 #include "chi2.h"
 #include "render_helpers.h"
 #include "spectra/bsdfs/roughconductor.h"
@@ -20,14 +21,11 @@
 namespace spectra {
 namespace {
 
+using test::direction_at;
+using test::fresnel_reference;
+
 constexpr double kPiD = 3.14159265358979323846;
 const SurfaceInteraction kSi{};
-
-Vec3 direction_at(double theta_degrees, double phi_degrees = 30.0, bool below = false) {
-  const double t = theta_degrees * kPiD / 180, p = phi_degrees * kPiD / 180;
-  const double z = std::cos(t) * (below ? -1 : 1);
-  return Vec3(float(std::sin(t) * std::cos(p)), float(std::sin(t) * std::sin(p)), float(z));
-}
 
 std::unique_ptr<Bsdf> rough_metal(float au, float av, std::shared_ptr<Spectrum> eta = nullptr,
                                   std::shared_ptr<Spectrum> k = nullptr, bool visible = true) {
@@ -292,17 +290,6 @@ TEST(Furnace, SmoothLimitOfGoldIsTheFresnelReflectance) {
   const float e = albedo(*gold(0.01f, 0.01f), Vec3(0, 0, 1)).total[0];
   std::printf("gold alpha 0.01: albedo %.5f, Fresnel R %.5f\n", e, R);
   EXPECT_NEAR(e, R, 3e-3 * R);
-}
-
-// Born & Wolf §1.5.2 eq. 21, unpolarised, written out with sines and cosines; 1 past the critical
-// angle.
-double fresnel_reference(double n1, double n2, double cos_i) {
-  const double sin_i = std::sqrt(1 - cos_i * cos_i), sin_t = n1 / n2 * sin_i;
-  if (sin_t >= 1) return 1.0;
-  const double cos_t = std::sqrt(1 - sin_t * sin_t);
-  const double rs = (n1 * cos_i - n2 * cos_t) / (n1 * cos_i + n2 * cos_t);
-  const double rp = (n2 * cos_i - n1 * cos_t) / (n2 * cos_i + n1 * cos_t);
-  return 0.5 * (rs * rs + rp * rp);
 }
 
 TEST(Furnace, SmoothLimitOfRoughGlassIsFresnelWithRPlusTOne) {

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "bsdf_test_helpers.h"
 #include "render_helpers.h"
 #include "spectra/bsdfs/conductor.h"
 #include "spectra/bsdfs/dielectric.h"
@@ -17,15 +18,13 @@
 namespace spectra {
 namespace {
 
+using test::bsdf_node;
+using test::direction_at;
+using test::fresnel_reference;
+
 constexpr double kPi = 3.14159265358979323846;
 
 const SurfaceInteraction kSi{};
-
-Vec3 direction_at(double theta_degrees, double phi_degrees = 30.0, bool below = false) {
-  const double t = theta_degrees * kPi / 180, p = phi_degrees * kPi / 180;
-  const double z = std::cos(t) * (below ? -1 : 1);
-  return Vec3(float(std::sin(t) * std::cos(p)), float(std::sin(t) * std::sin(p)), float(z));
-}
 
 // Linear interpolation in a CSV table of core/data, done here in double, independently of the
 // plugin's table spectrum.
@@ -37,29 +36,12 @@ double interpolate(const std::vector<double>& x, const std::vector<double>& y, d
   return y.back();
 }
 
-// Unpolarised reflectance of a dielectric interface n1 → n2 at incidence angle θi (Born & Wolf
-// §1.5.2 eq. 21), written out with sines and cosines; 1 beyond the critical angle.
-double fresnel_reference(double n1, double n2, double cos_i) {
-  const double sin_i = std::sqrt(1 - cos_i * cos_i), sin_t = n1 / n2 * sin_i;
-  if (sin_t >= 1) return 1.0;
-  const double cos_t = std::sqrt(1 - sin_t * sin_t);
-  const double rs = (n1 * cos_i - n2 * cos_t) / (n1 * cos_i + n2 * cos_t);
-  const double rp = (n2 * cos_i - n1 * cos_t) / (n2 * cos_i + n1 * cos_t);
-  return 0.5 * (rs * rs + rp * rp);
-}
-
-std::shared_ptr<const SceneNode> first_bsdf(const std::string& bsdf_xml) {
-  static std::vector<SceneDescription> keep;  // nodes live as long as their description
-  keep.push_back(parse_scene_description("<scene version=\"3.0.0\">" + bsdf_xml + "</scene>", "inline.xml"));
-  return keep.back().root->children.at(0);
-}
-
 // ------------------------------------------------------------------------------------ conductor
 
 TEST(Conductor, GoldAtNormalIncidenceMatchesClosedForm) {
   const CsvTable t = embedded_table("conductors/Au.csv");
   const auto l = t.column("lambda_nm"), n = t.column("n"), k = t.column("k");
-  const auto bsdf = build_conductor_bsdf(*first_bsdf(R"(<bsdf type="conductor"><string name="material" value="Au"/></bsdf>)"));
+  const auto bsdf = build_conductor_bsdf(bsdf_node(R"(<bsdf type="conductor"><string name="material" value="Au"/></bsdf>)"));
   int checked = 0;
   for (float u : {0.0f, 0.13f, 0.37f, 0.61f, 0.89f, 0.999f}) {
     SampledWavelengths w = SampledWavelengths::sample(u);
@@ -78,7 +60,7 @@ TEST(Conductor, GoldAtNormalIncidenceMatchesClosedForm) {
 }
 
 TEST(Conductor, NoneIsAPerfectMirror) {
-  const auto bsdf = build_conductor_bsdf(*first_bsdf(R"(<bsdf type="conductor"/>)"));
+  const auto bsdf = build_conductor_bsdf(bsdf_node(R"(<bsdf type="conductor"/>)"));
   for (double theta : {0.0, 30.0, 75.0, 89.5}) {
     SampledWavelengths w = SampledWavelengths::sample(0.42f);
     const Vec3 wi = direction_at(theta);
@@ -97,7 +79,7 @@ TEST(Conductor, NoneIsAPerfectMirror) {
 }
 
 TEST(Conductor, SpecularReflectanceScalesTheResult) {
-  const auto bsdf = build_conductor_bsdf(*first_bsdf(
+  const auto bsdf = build_conductor_bsdf(bsdf_node(
       R"(<bsdf type="conductor"><float name="specular_reflectance" value="0.25"/></bsdf>)"));
   SampledWavelengths w = SampledWavelengths::sample(0.7f);
   const auto s = bsdf->sample(kSi, direction_at(40), 0.3f, Vec2(0.1f, 0.9f), w);
@@ -106,7 +88,7 @@ TEST(Conductor, SpecularReflectanceScalesTheResult) {
 }
 
 TEST(Conductor, ExplicitEtaKMatchClosedForm) {
-  const auto bsdf = build_conductor_bsdf(*first_bsdf(
+  const auto bsdf = build_conductor_bsdf(bsdf_node(
       R"(<bsdf type="conductor"><float name="eta" value="0.2"/><float name="k" value="3.0"/></bsdf>)"));
   SampledWavelengths w = SampledWavelengths::sample(0.2f);
   const auto s = bsdf->sample(kSi, Vec3(0, 0, 1), 0.3f, Vec2(0.1f, 0.9f), w);
@@ -237,7 +219,7 @@ TEST(Dielectric, DispersiveGlassTerminatesSecondaryWavelengths) {
     EXPECT_FALSE(w2.secondary_terminated()) << "u1 " << u1;
   }
   // The same through the scene description's "glass:" prefix.
-  const auto from_xml = build_dielectric_bsdf(*first_bsdf(
+  const auto from_xml = build_dielectric_bsdf(bsdf_node(
       R"(<bsdf type="dielectric"><string name="int_ior" value="glass:bk7"/></bsdf>)"));
   SampledWavelengths w = SampledWavelengths::sample(0.6f);
   ASSERT_TRUE(from_xml->sample(kSi, direction_at(20), 0.5f, Vec2(0.5f, 0.5f), w));
@@ -246,9 +228,9 @@ TEST(Dielectric, DispersiveGlassTerminatesSecondaryWavelengths) {
 
 TEST(Dielectric, MitsubaDefaultsAndNames) {
   // Default: bk7 (1.5046) inside air (1.000277), Mitsuba 3's table.
-  const auto def = build_dielectric_bsdf(*first_bsdf(R"(<bsdf type="dielectric"/>)"));
+  const auto def = build_dielectric_bsdf(bsdf_node(R"(<bsdf type="dielectric"/>)"));
   EXPECT_NEAR(run_lobes(*def, Vec3(0, 0, 1)).reflected_fraction, fresnel_reference(1.000277, 1.5046, 1.0), 1e-4);
-  const auto water = build_dielectric_bsdf(*first_bsdf(
+  const auto water = build_dielectric_bsdf(bsdf_node(
       R"(<bsdf type="dielectric"><string name="int_ior" value="water"/><string name="ext_ior" value="vacuum"/></bsdf>)"));
   EXPECT_NEAR(run_lobes(*water, direction_at(50)).reflected_fraction,
               fresnel_reference(1.0, 1.3330, std::cos(50 * kPi / 180)), 1e-4);

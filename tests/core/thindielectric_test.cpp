@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "bsdf_test_helpers.h"
 #include "render_helpers.h"
 #include "spectra/bsdfs/thindielectric.h"
 #include "spectra/embedded_data.h"
@@ -17,24 +18,11 @@
 namespace spectra {
 namespace {
 
+using test::direction_at;
+using test::fresnel_reference;
+
 constexpr double kPi = 3.14159265358979323846;
 const SurfaceInteraction kSi{};
-
-Vec3 direction_at(double theta_degrees, double phi_degrees, bool below) {
-  const double t = theta_degrees * kPi / 180, p = phi_degrees * kPi / 180;
-  return Vec3(float(std::sin(t) * std::cos(p)), float(std::sin(t) * std::sin(p)),
-              float(std::cos(t) * (below ? -1 : 1)));
-}
-
-// Unpolarised Fresnel reflectance n1 → n2 (Born & Wolf §1.5.2 eq. 21), in sines and cosines.
-double fresnel_reference(double n1, double n2, double cos_i) {
-  const double sin_t = n1 / n2 * std::sqrt(1 - cos_i * cos_i);
-  if (sin_t >= 1) return 1.0;
-  const double cos_t = std::sqrt(1 - sin_t * sin_t);
-  const double rs = (n1 * cos_i - n2 * cos_t) / (n1 * cos_i + n2 * cos_t);
-  const double rp = (n2 * cos_i - n1 * cos_t) / (n2 * cos_i + n1 * cos_t);
-  return 0.5 * (rs * rs + rp * rp);
-}
 
 // The slab's reflectance as the explicit sum over internal bounces: R, then T·R^(2k+1)·T for the
 // light that bounces 2k+1 times inside before leaving on the entry side.

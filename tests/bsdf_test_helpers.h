@@ -1,0 +1,48 @@
+#pragma once
+// Helpers shared by the BSDF suites of tests/core: directions given by their angles, the
+// unpolarised Fresnel reflectance of a dielectric interface written out independently of
+// core/src/optics, and the scene node of a <bsdf> written inline.
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "spectra/scene_description.h"
+#include "spectra/vector.h"
+
+namespace spectra::test {
+
+// The unit direction at polar angle θ = theta_degrees from the shading normal +z (from −z when
+// `below`) and azimuth φ = phi_degrees about it.
+inline Vec3 direction_at(double theta_degrees, double phi_degrees = 30.0, bool below = false) {
+  constexpr double kPi = 3.14159265358979323846;
+  const double t = theta_degrees * kPi / 180, p = phi_degrees * kPi / 180;
+  const double z = std::cos(t) * (below ? -1 : 1);
+  return Vec3(float(std::sin(t) * std::cos(p)), float(std::sin(t) * std::sin(p)), float(z));
+}
+// Some suites once had direction_at(theta, below): a bool in the azimuth's place would silently
+// mean φ = 0° or 1°, so such a call does not compile.
+template <typename B, typename... Rest, typename = std::enable_if_t<std::is_same_v<B, bool>>>
+Vec3 direction_at(double theta_degrees, B below, Rest...) = delete;
+
+// Unpolarised reflectance of a dielectric interface n1 → n2 at incidence cos θi (Born & Wolf
+// §1.5.2 eq. 21), written out with sines and cosines; 1 beyond the critical angle.
+inline double fresnel_reference(double n1, double n2, double cos_i) {
+  const double sin_i = std::sqrt(std::max(0.0, 1 - cos_i * cos_i)), sin_t = n1 / n2 * sin_i;
+  if (sin_t >= 1) return 1.0;
+  const double cos_t = std::sqrt(1 - sin_t * sin_t);
+  const double rs = (n1 * cos_i - n2 * cos_t) / (n1 * cos_i + n2 * cos_t);
+  const double rp = (n2 * cos_i - n1 * cos_t) / (n2 * cos_i + n1 * cos_t);
+  return 0.5 * (rs * rs + rp * rp);
+}
+
+// The node of the first element of `bsdf_xml` (one <bsdf> written inline), parsed as the body of
+// a scene. Its description is kept for the whole test binary, so the reference stays valid.
+inline const SceneNode& bsdf_node(const std::string& bsdf_xml) {
+  static std::vector<SceneDescription> keep;  // nodes live as long as their description
+  keep.push_back(parse_scene_description("<scene version=\"3.0.0\">" + bsdf_xml + "</scene>", "inline.xml"));
+  return *keep.back().root->children.at(0);
+}
+
+}  // namespace spectra::test
