@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "film_bsdf_helpers.h"
 #include "render_helpers.h"
 #include "spectra/bsdfs/dielectric.h"
 #include "spectra/bsdfs/multilayer.h"
@@ -17,23 +18,10 @@
 namespace spectra {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-const SurfaceInteraction kSi{};
-
-Vec3 direction_at(double theta_degrees, bool below = false) {
-  const double t = theta_degrees * kPi / 180, p = 0.4;
-  const double z = std::cos(t) * (below ? -1 : 1);
-  return Vec3(float(std::sin(t) * std::cos(p)), float(std::sin(t) * std::sin(p)), float(z));
-}
-
-std::unique_ptr<Bsdf> bsdf_from(const std::string& xml) {
-  static std::vector<SceneDescription> keep;
-  keep.push_back(parse_scene_description("<scene version=\"3.0.0\">" + xml + "</scene>", "inline.xml"));
-  const SceneNode& node = *keep.back().root->children.at(0);
-  if (node.type == "multilayer") return build_multilayer_bsdf(node);
-  if (node.type == "thinfilm") return build_thinfilm_bsdf(node);
-  return build_dielectric_bsdf(node);
-}
+using test::bsdf_from;
+using test::direction_at;
+using test::Lobes;
+using test::lobes;
 
 std::string layer(double ior, double thickness, double k = 0) {
   return R"(<bsdf type="layer"><float name="ior" value=")" + std::to_string(ior) + R"("/><float name="thickness" value=")" +
@@ -41,38 +29,13 @@ std::string layer(double ior, double thickness, double k = 0) {
 }
 const std::string kGlass = R"(<bsdf type="dielectric"><float name="int_ior" value="1.52"/></bsdf>)";
 
-struct Lobes {
-  SampledSpectrum R, T;
-  Vec3 wo_t;
-  float eta_t = 1;
-  bool has_t = false;
-};
-Lobes lobes(const Bsdf& bsdf, Vec3 wi, float u_lambda) {
-  Lobes out;
-  for (float u1 : {0.0f, 0.999999f}) {
-    SampledWavelengths w = SampledWavelengths::sample(u_lambda);
-    const auto s = bsdf.sample(kSi, wi, u1, Vec2(0.5f, 0.5f), w);
-    if (!s) continue;
-    EXPECT_TRUE(s->weight.is_finite());
-    if (s->lobe == kBsdfDeltaReflection) {
-      out.R = s->weight * s->pdf;
-    } else {
-      out.T = s->weight * s->pdf;
-      out.wo_t = s->wo;
-      out.eta_t = s->eta;
-      out.has_t = true;
-    }
-  }
-  return out;
-}
-
 TEST(Multilayer, OneLayerEqualsThinFilm) {
   const auto ml = bsdf_from(R"(<bsdf type="multilayer">)" + layer(1.38, 412) + kGlass + "</bsdf>");
   const auto tf = bsdf_from(R"(<bsdf type="thinfilm"><float name="thickness" value="412"/><float name="film_ior" value="1.38"/>)" +
                             kGlass + "</bsdf>");
   for (bool below : {false, true})
     for (double theta : {0.0, 35.0, 70.0, 89.0}) {
-      const Lobes a = lobes(*ml, direction_at(theta, below), 0.3f), b = lobes(*tf, direction_at(theta, below), 0.3f);
+      const Lobes a = lobes(*ml, direction_at(theta, 30, below), 0.3f), b = lobes(*tf, direction_at(theta, 30, below), 0.3f);
       for (int i = 0; i < kNumWavelengths; ++i) {
         EXPECT_NEAR(a.R[i], b.R[i], 2e-5) << theta << (below ? " inside" : "");
         EXPECT_NEAR(a.T[i], b.T[i], 2e-5) << theta;
@@ -113,9 +76,9 @@ TEST(Multilayer, FreeStandingLosslessStackConservesEnergy) {
   for (bool below : {false, true})
     for (double theta : {0.0, 40.0, 80.0})
       for (float u : {0.1f, 0.5f, 0.9f}) {
-        const Lobes l = lobes(*ml, direction_at(theta, below), u);
+        const Lobes l = lobes(*ml, direction_at(theta, 30, below), u);
         ASSERT_TRUE(l.has_t);
-        EXPECT_FLOAT_EQ(l.wo_t.z, -direction_at(theta, below).z) << "straight through";
+        EXPECT_FLOAT_EQ(l.wo_t.z, -direction_at(theta, 30, below).z) << "straight through";
         for (int i = 0; i < kNumWavelengths; ++i) EXPECT_NEAR(l.R[i] + l.T[i], 1.0, 2e-5) << theta;
       }
 }
@@ -125,7 +88,7 @@ TEST(Multilayer, AsymmetricAbsorbingStackIsReciprocalInTransmission) {
   const auto ml = bsdf_from(R"(<bsdf type="multilayer"><boolean name="thin_walled" value="true"/>)" + layer(1.8, 120) +
                             layer(2.2, 25, 0.8) + layer(1.4, 300) + "</bsdf>");
   for (double theta : {0.0, 45.0}) {
-    const Lobes front = lobes(*ml, direction_at(theta), 0.35f), back = lobes(*ml, direction_at(theta, true), 0.35f);
+    const Lobes front = lobes(*ml, direction_at(theta), 0.35f), back = lobes(*ml, direction_at(theta, 30, true), 0.35f);
     double max_dR = 0;
     for (int i = 0; i < kNumWavelengths; ++i) {
       EXPECT_NEAR(front.T[i], back.T[i], 1e-4 * front.T[i]) << theta;

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "film_bsdf_helpers.h"
 #include "render_helpers.h"
 #include "spectra/bsdfs/conductor.h"
 #include "spectra/bsdfs/dielectric.h"
@@ -23,53 +24,15 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 const SurfaceInteraction kSi{};
 
-Vec3 direction_at(double theta_degrees, bool below = false, double phi_degrees = 30.0) {
-  const double t = theta_degrees * kPi / 180, p = phi_degrees * kPi / 180;
-  const double z = std::cos(t) * (below ? -1 : 1);
-  return Vec3(float(std::sin(t) * std::cos(p)), float(std::sin(t) * std::sin(p)), float(z));
-}
-
-std::unique_ptr<Bsdf> bsdf_from(const std::string& xml) {
-  static std::vector<SceneDescription> keep;  // nodes live as long as their description
-  keep.push_back(parse_scene_description("<scene version=\"3.0.0\">" + xml + "</scene>", "inline.xml"));
-  const SceneNode& node = *keep.back().root->children.at(0);
-  if (node.type == "thinfilm") return build_thinfilm_bsdf(node);
-  if (node.type == "dielectric") return build_dielectric_bsdf(node);
-  return build_conductor_bsdf(node);
-}
+using test::bsdf_from;
+using test::direction_at;
+using test::Lobes;
+using test::lobes;
 
 std::string film_xml(const std::string& thickness, const std::string& film_ior, const std::string& inner,
                      const std::string& extra = "") {
   return R"(<bsdf type="thinfilm"><float name="thickness" value=")" + thickness +
          R"("/><float name="film_ior" value=")" + film_ior + R"("/>)" + extra + inner + "</bsdf>";
-}
-
-// R(λ) and T(λ)·(radiance factor) of a delta BSDF, read from its two lobes: a sample's weight
-// times its lobe probability is the lobe's power at each wavelength.
-struct Lobes {
-  SampledSpectrum R, T;
-  Vec3 wo_r, wo_t;
-  float eta_t = 1;
-  bool has_t = false;
-};
-Lobes lobes(const Bsdf& bsdf, Vec3 wi, float u_lambda) {
-  Lobes out;
-  for (float u1 : {0.0f, 0.999999f}) {
-    SampledWavelengths w = SampledWavelengths::sample(u_lambda);
-    const auto s = bsdf.sample(kSi, wi, u1, Vec2(0.5f, 0.5f), w);
-    if (!s) continue;
-    EXPECT_TRUE(s->weight.is_finite());
-    if (s->lobe == kBsdfDeltaReflection) {
-      out.R = s->weight * s->pdf;
-      out.wo_r = s->wo;
-    } else {
-      out.T = s->weight * s->pdf;
-      out.wo_t = s->wo;
-      out.eta_t = s->eta;
-      out.has_t = true;
-    }
-  }
-  return out;
 }
 
 // Unpolarised reflectance of a plane-parallel plate of index n and thickness d in air, at vacuum
@@ -98,7 +61,7 @@ TEST(ThinFilm, ZeroThicknessEqualsBareDielectric) {
   int checked = 0;
   for (bool below : {false, true})
     for (double theta : {0.0, 25.0, 41.0, 60.0, 85.0, 89.9}) {
-      const Vec3 wi = direction_at(theta, below);
+      const Vec3 wi = direction_at(theta, 30, below);
       const Lobes f = lobes(*film, wi, 0.37f), b = lobes(*bare, wi, 0.37f);
       ASSERT_EQ(f.has_t, b.has_t) << theta;
       for (int i = 0; i < kNumWavelengths; ++i) {
@@ -145,7 +108,7 @@ TEST(ThinFilm, FreeStandingFilmMatchesPlaneParallelPlate) {
     for (double theta : {0.0, 30.0, 60.0, 85.0})
       for (bool below : {false, true})
         for (float u : {0.05f, 0.45f, 0.85f}) {
-          const Vec3 wi = direction_at(theta, below);
+          const Vec3 wi = direction_at(theta, 30, below);
           const Lobes l = lobes(*bubble, wi, u);
           SampledWavelengths w = SampledWavelengths::sample(u);
           ASSERT_TRUE(l.has_t);
@@ -202,7 +165,7 @@ TEST(ThinFilm, QuarterWaveCoatingReachesItsMinimum) {
 TEST(ThinFilm, TotalInternalReflectionReflectsEverything) {
   const auto film = bsdf_from(film_xml("300", "1.33", R"(<bsdf type="dielectric"><float name="int_ior" value="1.5"/></bsdf>)"));
   for (double theta : {42.0, 60.0, 89.9}) {
-    const Lobes l = lobes(*film, direction_at(theta, true), 0.3f);
+    const Lobes l = lobes(*film, direction_at(theta, 30, true), 0.3f);
     EXPECT_FALSE(l.has_t) << theta;
     for (int i = 0; i < kNumWavelengths; ++i) EXPECT_NEAR(l.R[i], 1.0, 1e-5) << theta;
   }
