@@ -34,11 +34,12 @@ inline double mean_channel(const RgbImage& img, int c) {
   return s / (img.width * img.height);
 }
 
-// A 16×16 box-filtered camera at 64 spp, looking from `origin` to `target`.
-inline std::string sensor_16px(const std::string& fov_degrees, const std::string& origin, const std::string& target) {
+// A 16×16 box-filtered camera at `spp` samples per pixel, looking from `origin` to `target`.
+inline std::string sensor_16px(const std::string& fov_degrees, const std::string& origin, const std::string& target,
+                               int spp = 64) {
   return R"(<sensor type="perspective"><float name="fov" value=")" + fov_degrees + R"("/>
       <transform name="to_world"><lookat origin=")" + origin + R"(" target=")" + target + R"(" up="0, 1, 0"/></transform>
-      <sampler type="independent"><integer name="sample_count" value="64"/></sampler>
+      <sampler type="independent"><integer name="sample_count" value=")" + std::to_string(spp) + R"("/></sampler>
       <film type="hdrfilm"><integer name="width" value="16"/><integer name="height" value="16"/>
         <rfilter type="box"/></film></sensor>)";
 }
@@ -50,14 +51,16 @@ struct SkyFurnace {
   Vec3 centre, corners;
   int64_t invalid_samples = 0;
 };
-// `sky_xml` replaces the sky emitter (an envmap, say), and `scene_path` names the scene for the
-// files it reads.
+// The furnace's default sky: uniform D65 radiance from every direction.
+inline const std::string kUniformD65Sky = R"(<emitter type="constant"><spectrum name="radiance" type="d65"/></emitter>)";
+// `sky_xml` replaces the sky emitter (an envmap, say), `scene_path` names the scene for the files
+// it reads, and `spp` the samples per pixel (noisier BSDFs need more than 64).
 inline SkyFurnace sphere_under_sky(const std::string& bsdf_xml, bool flip_normals, int max_depth = 6,
-                                   const std::string& sky_xml = R"(<emitter type="constant"><spectrum name="radiance" type="d65"/></emitter>)",
-                                   const std::string& scene_path = "inline.xml") {
+                                   const std::string& sky_xml = kUniformD65Sky,
+                                   const std::string& scene_path = "inline.xml", int spp = 64) {
   const std::string xml = R"(<scene version="3.0.0">
     <integrator type="path"><integer name="max_depth" value=")" + std::to_string(max_depth) + R"("/></integrator>
-    )" + sensor_16px("5", "0, 0, 8", "0, 0, 0") + sky_xml + R"(
+    )" + sensor_16px("5", "0, 0, 8", "0, 0, 0", spp) + sky_xml + R"(
     <shape type="sphere"><float name="radius" value="0.3"/>
       <boolean name="flip_normals" value=")" + std::string(flip_normals ? "true" : "false") + R"("/>)" +
                           bsdf_xml + R"(</shape>

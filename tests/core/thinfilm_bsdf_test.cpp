@@ -271,20 +271,7 @@ TEST(ThinFilm, LobeChoiceIsUnbiasedPerWavelength) {
 // gives weights that vary between wavelengths, so a film in a furnace is not zero-variance the way
 // a bare dielectric nearly is, and 64 spp leave ~2 % of noise.
 test::SkyFurnace furnace(const std::string& bsdf_xml, int spp, int max_depth) {
-  std::string xml = R"(<scene version="3.0.0">
-    <integrator type="path"><integer name="max_depth" value=")" + std::to_string(max_depth) + R"("/></integrator>
-    )" + test::sensor_16px("5", "0, 0, 8", "0, 0, 0") + R"(
-    <emitter type="constant"><spectrum name="radiance" type="d65"/></emitter>
-    <shape type="sphere"><float name="radius" value="0.3"/>)" + bsdf_xml + R"(</shape></scene>)";
-  const std::string from = R"(<integer name="sample_count" value="64"/>)";
-  xml.replace(xml.find(from), from.size(), R"(<integer name="sample_count" value=")" + std::to_string(spp) + R"("/>)");
-  const RenderResult r = test::render_xml(xml);
-  Vec3 centre, corners;
-  for (int y = 6; y < 10; ++y)
-    for (int x = 6; x < 10; ++x) centre += r.image.at(x, y) * (1.0f / 16);
-  for (int y : {0, 1, 14, 15})
-    for (int x : {0, 1, 14, 15}) corners += r.image.at(x, y) * (1.0f / 16);
-  return {centre, corners, r.stats.invalid_samples};
+  return test::sphere_under_sky(bsdf_xml, false, max_depth, test::kUniformD65Sky, "inline.xml", spp);
 }
 
 // A lossless bubble in a uniform sky reflects and transmits everything, unbent: it must vanish.
