@@ -5,8 +5,6 @@
 // bad inputs.
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -18,6 +16,7 @@
 #include "spectra/emitter.h"
 #include "spectra/spectrum.h"
 #include "spectra/textures/bitmap_file.h"
+#include "temp_folder.h"
 
 namespace spectra {
 namespace {
@@ -27,18 +26,8 @@ namespace fs = std::filesystem;
 constexpr double kPiD = 3.14159265358979323846;
 
 const fs::path& folder() {
-  static const fs::path dir = [] {
-    fs::path d = fs::temp_directory_path() / ("spectra_envmap_test_" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    return d;
-  }();
-  static const struct Cleanup {
-    ~Cleanup() {
-      std::error_code ec;
-      fs::remove_all(dir, ec);
-    }
-  } cleanup;
-  return dir;
+  static const test::TempFolder dir("spectra_envmap_test");
+  return dir.path();
 }
 std::string scene_path() { return (folder() / "scene.xml").string(); }
 

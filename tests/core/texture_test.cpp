@@ -3,8 +3,6 @@
 // must show ρ·L exactly, as a furnace).
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -20,6 +18,7 @@
 #include "spectra/spectrum_property.h"
 #include "spectra/textures/bitmap.h"
 #include "spectra/textures/checkerboard.h"
+#include "temp_folder.h"
 
 namespace spectra {
 namespace {
@@ -202,18 +201,8 @@ namespace fs = std::filesystem;
 
 // A folder per test binary run for the files the tests write.
 const fs::path& folder() {
-  static const fs::path dir = [] {
-    fs::path d = fs::temp_directory_path() / ("spectra_texture_test_" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    return d;
-  }();
-  static const struct Cleanup {
-    ~Cleanup() {
-      std::error_code ec;
-      fs::remove_all(dir, ec);
-    }
-  } cleanup;
-  return dir;
+  static const test::TempFolder dir("spectra_texture_test");
+  return dir.path();
 }
 
 std::string scene_path() { return (folder() / "scene.xml").string(); }
