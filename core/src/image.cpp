@@ -18,6 +18,7 @@
 #include <stdexcept>
 
 #include "exr_io.h"
+#include "png_errors.h"
 
 namespace spectra {
 
@@ -242,17 +243,9 @@ double srgb_encode(double v) {
   return v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1.0 / 2.4) - 0.055;
 }
 
-struct PngStatus {
-  char message[256] = "unknown libpng error";
-};
-
-void png_error_handler(png_structp png, png_const_charp message) {
-  auto* status = static_cast<PngStatus*>(png_get_error_ptr(png));
-  std::snprintf(status->message, sizeof status->message, "%s", message ? message : "?");
-  png_longjmp(png, 1);
-}
-
-void png_warning_handler(png_structp, png_const_charp) {}
+using detail::PngStatus;
+using detail::png_error_handler;
+using detail::png_warning_handler;
 
 // libpng reports errors by longjmp, so this function holds no C++ object whose destructor the
 // jump could skip. Returns false with status->message set on failure.

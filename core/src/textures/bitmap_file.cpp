@@ -19,6 +19,8 @@
 #include <memory>
 #include <stdexcept>
 
+#include "png_errors.h"
+
 namespace spectra {
 
 namespace {
@@ -34,17 +36,9 @@ std::string too_large(int64_t w, int64_t h, int64_t max_texels) {
 
 // ------------------------------------------------------------------------------------ PNG
 
-struct PngStatus {
-  char message[256] = "unknown libpng error";
-};
-
-void png_error_handler(png_structp png, png_const_charp message) {
-  auto* status = static_cast<PngStatus*>(png_get_error_ptr(png));
-  std::snprintf(status->message, sizeof status->message, "%s", message ? message : "?");
-  png_longjmp(png, 1);
-}
-
-void png_warning_handler(png_structp, png_const_charp) {}
+using detail::PngStatus;
+using detail::png_error_handler;
+using detail::png_warning_handler;
 
 // What decode_png leaves for its caller. The buffers belong to the caller: libpng reports
 // errors by longjmp back into decode_png, so that function owns no C++ object whose destructor
