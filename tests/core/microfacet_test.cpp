@@ -78,20 +78,24 @@ TEST(Ggx, ProjectedMicrofacetAreaIsOne) {
   }
 }
 
+// P(θm ≤ theta_max_degrees) of an isotropic D, ∫ D(m) cos θm dωm over the cone: the φ integral is
+// 2π D(θ), and z = cos θ runs from 1 down to cos θmax on panels graded towards the peak at z = 1.
+double isotropic_theta_cdf(const MicrofacetDistribution& d, double theta_max_degrees) {
+  const double z0 = std::cos(theta_max_degrees * kPiD / 180);
+  return gauss_legendre(
+      [&](double x) {
+        const double z = 1 - x;
+        const Vec3 m(float(std::sqrt(1 - z * z)), 0.0f, float(z));
+        return 2 * kPiD * double(d.D(m)) * z;
+      },
+      0.0, 1 - z0, 256, 3.0);
+}
+
 TEST(Ggx, IsotropicThetaCdfMatchesWalterEq35) {
   for (float alpha : {0.1f, 0.3f, 0.9f}) {
     const MicrofacetDistribution d(alpha, alpha);
     for (double theta_max : {5.0, 20.0, 45.0, 70.0}) {
-      const double z0 = std::cos(theta_max * kPiD / 180);
-      // D is isotropic: the φ integral is 2π D(θ).
-      // z = cos θ from 1 down to z0, panels graded towards the peak at z = 1.
-      const double cdf = gauss_legendre(
-          [&](double x) {
-            const double z = 1 - x;
-            const Vec3 m(float(std::sqrt(1 - z * z)), 0.0f, float(z));
-            return 2 * kPiD * double(d.D(m)) * z;
-          },
-          0.0, 1 - z0, 256, 3.0);
+      const double cdf = isotropic_theta_cdf(d, theta_max);
       const double t2 = std::pow(std::tan(theta_max * kPiD / 180), 2);
       EXPECT_NEAR(cdf, t2 / (double(alpha) * alpha + t2), 1e-4) << "alpha " << alpha << ", theta " << theta_max;
     }
@@ -103,14 +107,7 @@ TEST(Beckmann, IsotropicThetaCdfMatchesWalterEq28) {
   for (float alpha : {0.1f, 0.3f, 0.9f}) {
     const MicrofacetDistribution d(alpha, alpha, true, MicrofacetType::Beckmann);
     for (double theta_max : {5.0, 20.0, 45.0, 70.0}) {
-      const double z0 = std::cos(theta_max * kPiD / 180);
-      const double cdf = gauss_legendre(
-          [&](double x) {
-            const double z = 1 - x;
-            const Vec3 m(float(std::sqrt(1 - z * z)), 0.0f, float(z));
-            return 2 * kPiD * double(d.D(m)) * z;
-          },
-          0.0, 1 - z0, 256, 3.0);
+      const double cdf = isotropic_theta_cdf(d, theta_max);
       const double t2 = std::pow(std::tan(theta_max * kPiD / 180), 2);
       EXPECT_NEAR(cdf, 1 - std::exp(-t2 / (double(alpha) * alpha)), 1e-4) << "alpha " << alpha << ", theta " << theta_max;
     }
