@@ -282,21 +282,6 @@ inline T load(const uint8_t* p) {
   return v;
 }
 
-template <bool Swap>
-double load_real(const uint8_t* p, PlyType t) {
-  switch (t) {
-    case PlyType::Int8: return load<int8_t, Swap>(p);
-    case PlyType::UInt8: return load<uint8_t, Swap>(p);
-    case PlyType::Int16: return load<int16_t, Swap>(p);
-    case PlyType::UInt16: return load<uint16_t, Swap>(p);
-    case PlyType::Int32: return load<int32_t, Swap>(p);
-    case PlyType::UInt32: return load<uint32_t, Swap>(p);
-    case PlyType::Float32: return load<float, Swap>(p);
-    case PlyType::Float64: return load<double, Swap>(p);
-  }
-  return 0;
-}
-
 // Only called for integral types (checked when binding).
 template <bool Swap>
 int64_t load_integer(const uint8_t* p, PlyType t) {
@@ -309,6 +294,14 @@ int64_t load_integer(const uint8_t* p, PlyType t) {
     case PlyType::UInt32: return load<uint32_t, Swap>(p);
     default: return -1;
   }
+}
+
+// Any type as a double; the integers (at most 32 bits) are exact in it.
+template <bool Swap>
+double load_real(const uint8_t* p, PlyType t) {
+  if (t == PlyType::Float32) return load<float, Swap>(p);
+  if (t == PlyType::Float64) return load<double, Swap>(p);
+  return double(load_integer<Swap>(p, t));
 }
 
 class BinaryReader {
