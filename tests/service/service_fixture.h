@@ -4,7 +4,6 @@
 // a result in chunks. Shared by the tests/service suites.
 #include <grpcpp/grpcpp.h>
 #include <gtest/gtest.h>
-#include <openssl/evp.h>
 
 #include <chrono>
 #include <filesystem>
@@ -15,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "client_sha256.h"
 #include "server/render_server.h"
 #include "spectra/v1/render.grpc.pb.h"
 
@@ -46,16 +46,7 @@ struct TempDir {
   }
 };
 
-// SHA-256 straight from OpenSSL's one-shot EVP_Digest, as the client side would compute it.
-inline std::string client_sha256(const std::string& bytes) {
-  unsigned char md[EVP_MAX_MD_SIZE];
-  unsigned int len = 0;
-  EVP_Digest(bytes.data(), bytes.size(), md, &len, EVP_sha256(), nullptr);
-  std::string hex;
-  char b[3];
-  for (unsigned i = 0; i < len; ++i) std::snprintf(b, sizeof b, "%02x", md[i]), hex += b;
-  return hex;
-}
+using spectra::test::client_sha256;
 
 class TestServer {
  public:

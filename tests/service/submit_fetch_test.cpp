@@ -7,32 +7,23 @@
 
 #include <grpcpp/grpcpp.h>
 #include <gtest/gtest.h>
-#include <openssl/evp.h>
 
 #include <mutex>
 #include <random>
 #include <vector>
+
+#include "client_sha256.h"
 
 namespace spectra::cli {
 namespace {
 
 namespace v1 = spectra::v1;
 
-std::string one_shot_sha256(const std::string& bytes) {
-  unsigned char md[EVP_MAX_MD_SIZE];
-  unsigned int len = 0;
-  EVP_Digest(bytes.data(), bytes.size(), md, &len, EVP_sha256(), nullptr);
-  std::string hex;
-  char b[3];
-  for (unsigned i = 0; i < len; ++i) std::snprintf(b, sizeof b, "%02x", md[i]), hex += b;
-  return hex;
-}
-
 enum class Mode { Breaks, EndsEarly, Corrupts, Gap, NotFound, AlwaysUnavailable };
 
 class FakeService final : public v1::RenderService::Service {
  public:
-  FakeService(std::string file, Mode mode) : file_(std::move(file)), sha_(one_shot_sha256(file_)), mode_(mode) {}
+  FakeService(std::string file, Mode mode) : file_(std::move(file)), sha_(test::client_sha256(file_)), mode_(mode) {}
 
   grpc::Status GetResult(grpc::ServerContext*, const v1::GetResultRequest* req,
                          grpc::ServerWriter<v1::ResultChunk>* writer) override {
