@@ -12,6 +12,7 @@
 #include "spectra/bsdfs/plastic.h"
 #include "spectra/bsdfs/roughconductor.h"
 #include "spectra/bsdfs/roughdielectric.h"
+#include "spectra/bsdfs/roughplastic.h"
 #include "spectra/bsdfs/thindielectric.h"
 #include "spectra/bsdfs/multilayer.h"
 #include "spectra/bsdfs/thinfilm.h"
@@ -163,6 +164,8 @@ class Builder {
       fail(node, "a layer is only valid nested in a <bsdf type=\"multilayer\">");
     } else if (node.type == "plastic") {
       bsdf = build_plastic_bsdf(node);
+    } else if (node.type == "roughplastic") {
+      bsdf = build_roughplastic_bsdf(node);
     } else {
       unknown_plugin(node);
     }
@@ -430,7 +433,7 @@ void rebuild_materials(Scene& scene, const SceneDescription& description) {
 
 std::string supported_plugins(const std::string& category) {
   static const std::map<std::string, std::string> plugins = {
-      {"bsdf", "diffuse, twosided, conductor, dielectric, thindielectric, morpho, thinfilm, roughconductor, roughdielectric, multilayer, plastic"},
+      {"bsdf", "diffuse, twosided, conductor, dielectric, thindielectric, morpho, thinfilm, roughconductor, roughdielectric, multilayer, plastic, roughplastic"},
       {"emitter", "area, constant, point, envmap"},
       {"shape", "obj, ply, serialized, rectangle, cube, disk, sphere"},
       {"sensor", "perspective"},

@@ -6,7 +6,7 @@
 //                  f_s(ωi→ωo)/η_o² = f_s(ωo→ωi)/η_i², for our radiance-mode BSDF with n_i the
 //                  absolute index on the side of wi and n_o that of wo)
 // on random direction pairs over the whole sphere, for each plugin that has a non-delta lobe
-// (diffuse, twosided, roughconductor and roughdielectric with GGX and Beckmann, morpho), and check that the delta ones
+// (diffuse, twosided, roughconductor, roughdielectric and roughplastic with GGX and Beckmann, morpho), and check that the delta ones
 // (conductor, dielectric, thinfilm) evaluate to 0 everywhere. A control shows that the refraction
 // relation is not plain symmetry.
 #include <gtest/gtest.h>
@@ -23,6 +23,7 @@
 #include "spectra/bsdfs/morpho.h"
 #include "spectra/bsdfs/roughconductor.h"
 #include "spectra/bsdfs/roughdielectric.h"
+#include "spectra/bsdfs/roughplastic.h"
 #include "spectra/bsdfs/thinfilm.h"
 #include "spectra/bsdfs/twosided.h"
 #include "spectra/ior.h"
@@ -122,6 +123,17 @@ TEST(Reciprocity, RoughConductor) {
         R"(<bsdf type="roughconductor"><string name="distribution" value="ggx"/><float name="alpha" value="1.0"/></bsdf>)",
         R"(<bsdf type="roughconductor"><string name="distribution" value="beckmann"/><float name="alpha_u" value="0.2"/><float name="alpha_v" value="0.5"/></bsdf>)"}) {
     const auto b = build_roughconductor_bsdf(bsdf_node(xml));
+    const Counts c = check_reciprocity(*b, {});
+    EXPECT_GT(c.reflection, 1000) << xml;
+    EXPECT_EQ(c.transmission, 0);
+  }
+}
+
+TEST(Reciprocity, RoughPlastic) {
+  for (const char* xml :
+       {R"(<bsdf type="roughplastic"><rgb name="diffuse_reflectance" value="0.2, 0.6, 0.9"/><float name="alpha" value="0.2"/></bsdf>)",
+        R"(<bsdf type="roughplastic"><string name="distribution" value="ggx"/><float name="alpha" value="0.5"/><float name="int_ior" value="1.9"/><boolean name="nonlinear" value="true"/></bsdf>)"}) {
+    const auto b = build_roughplastic_bsdf(node_of(xml));
     const Counts c = check_reciprocity(*b, {});
     EXPECT_GT(c.reflection, 1000) << xml;
     EXPECT_EQ(c.transmission, 0);

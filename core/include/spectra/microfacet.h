@@ -1,7 +1,7 @@
 #pragma once
-// Microfacet distributions for Mitsuba 3's `roughconductor` and `roughdielectric`: Beckmann
-// (the scene default, `distribution="beckmann"`, as Mitsuba 3) and GGX (Trowbridge–Reitz),
-// isotropic or anisotropic.
+// Microfacet distributions for Mitsuba 3's `roughconductor`, `roughdielectric` and
+// `roughplastic`: Beckmann (the scene default, `distribution="beckmann"`, as Mitsuba 3) and GGX
+// (Trowbridge–Reitz), isotropic or anisotropic.
 //
 // Directions and microfacet normals m are in the local shading frame (macro normal +z); the
 // roughness `alpha_u` acts along x (the tangent), `alpha_v` along y. With ‖m‖ = 1, m.z > 0 and

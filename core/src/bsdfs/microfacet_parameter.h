@@ -1,7 +1,7 @@
 #pragma once
-// Reads the microfacet parameters shared by `roughconductor` and `roughdielectric`, with
-// Mitsuba 3's names and defaults (Beckmann, as Mitsuba 3.9's plugins, so a scene that omits
-// `distribution` renders as it does in Mitsuba):
+// Reads the microfacet parameters shared by `roughconductor`, `roughdielectric` and
+// `roughplastic`, with Mitsuba 3's names and defaults (Beckmann, as Mitsuba 3.9's plugins, so a
+// scene that omits `distribution` renders as it does in Mitsuba):
 //
 // | parameter        | type    | default | meaning                                             |
 // |------------------|---------|---------|-----------------------------------------------------|

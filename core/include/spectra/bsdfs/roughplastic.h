@@ -1,0 +1,98 @@
+#pragma once
+// `roughplastic`: a rough dielectric coating over a Lambertian base, as Mitsuba 3's
+// `roughplastic` plugin (src/bsdfs/roughplastic.cpp); the rough counterpart of `plastic`
+// (plastic.h), which it approaches as alpha → 0. Beckmann microfacets by default, as Mitsuba 3,
+// or GGX (microfacet.h). Front side only, as Mitsuba. Two lobes:
+//  - glossy reflection off the coating's microfacets (Walter et al. 2007, "Microfacet Models for
+//    Refraction through Rough Surfaces", eq. 20):
+//      f_s(wi, wo) cos θo = F(wi·h, η) D(h) G(wi, wo, h) / (4 cos θi) × specular_reflectance,
+//    h = normalize(wi + wo), F = fresnel_dielectric, η = int_ior / ext_ior;
+//  - the internally scattered light, as plastic's with the rough coating's directional
+//    transmittance T(μ) in place of 1 − F(μ) and its internal diffuse reflectance R_int in place
+//    of F_dr:
+//      f_d(wi, wo) cos θo = ρ / (1 − R_int) · T(cos θi) T(cos θo) / η² · cos θo / π
+//    (1 − ρ R_int with nonlinear=true).
+//
+// T and R_int are precomputed when the material is built, with Mitsuba 3's definitions
+// (eval_transmittance and eval_reflectance in include/mitsuba/render/microfacet.h, and
+// roughplastic's parameters_changed): for wi = (√(1 − μ²), 0, μ) at 64 cosines μ_j = j/63
+// (raised to 1e-6),
+//      T(μ) = E_m[(1 − F(wi·m, η)) G1(wt, m)],   wt = wi refracted through m (if below),
+//      R(μ) = E_m[F(wi·m, 1/η) G1(wr, m)],       wr = wi reflected by m (if above), from inside,
+// expectations over the visible normals m ~ D_wi (Heitz 2018, eq. 1), i.e. the single-scattering
+// directional albedo of the rough interface's transmission and (internal) reflection lobes; and
+//      R_int = 2 · mean_j(μ_j R(μ_j)),
+// Mitsuba's discretisation of the cosine-weighted hemispherical average 2∫R(μ)μ dμ. T(μ) is
+// interpolated linearly between the nodes. (The mean over 64 equispaced nodes with both ends is
+// 1.5 % below the integral for a smooth coating of η = 1.5: the test measures it. We keep
+// Mitsuba's rule so that renders agree with Mitsuba's.) The expectations are tensor Gauss–Legendre rules on the unit
+// square of a normal sampler, as Mitsuba (32² nodes for η > 1 and 128² for η < 1): for GGX the
+// exact visible-normal sampler; for Beckmann, whose visible-normal sampler we do not have
+// (microfacet.h), the D(m) cos θm sampler with each node weighted by
+// D_wi(m) / (D(m) cos θm) = G1(wi, m) (wi·m) / (cos θi cos θm), which is the same integral with
+// the same node counts. Against an independent integral over the normals (plastic_bsdf_test) both
+// rules are within 7e-4 for α ≤ 0.7. The tables always use visible normals, as Mitsuba's:
+// sample_visible only changes how the glossy lobe is sampled.
+//
+// Sampling, as Mitsuba: the glossy lobe is chosen with P = (1 − T(μi)) w / ((1 − T(μi)) w +
+// T(μi)(1 − w)), w = s / (d + s) from the reflectances as in plastic (their luminance at the hit);
+// the glossy lobe draws m from microfacet.h's sampler (GGX visible normals, or D(m) cos θm) and
+// reflects wi; the diffuse lobe is cosine-weighted. pdf is the mixture, and a sample's weight is
+// eval / pdf (one-sample MIS between the lobes).
+//
+// The index is constant (a dispersive index is refused, SceneError), η must differ from 1 and lie
+// in [0.1, 3] (plastic.h). Mitsuba refuses anisotropic roughness here, and so do we.
+//
+// | parameter            | type                          | default               | meaning                          |
+// |----------------------|-------------------------------|-----------------------|----------------------------------|
+// | diffuse_reflectance  | spectrum, rgb, float, texture | 0.5                   | base albedo ρ(λ), in [0, 1]      |
+// | specular_reflectance | spectrum, rgb, float, texture | 1                     | factor on the glossy lobe, in [0, 1] (not physical) |
+// | int_ior              | float or string               | polypropylene (1.49)  | coating index; a number or a Mitsuba name |
+// | ext_ior              | float or string               | air (1.000277)        | exterior index, same forms       |
+// | nonlinear            | boolean                       | false                 | internal scattering with ρ: 1 − ρ R_int instead of 1 − R_int |
+// | distribution         | string                        | beckmann              | beckmann (as Mitsuba 3) or ggx (microfacet.h) |
+// | alpha                | float                         | 0.1                   | roughness (≥ 0, raised to 1e-4); isotropic only |
+// | sample_visible       | boolean                       | true                  | GGX: sample visible normals (Heitz 2018) or D(m) cos θm; Beckmann samples D(m) cos θm |
+//
+//   <bsdf type="roughplastic">
+//     <float name="alpha" value="0.1"/><float name="int_ior" value="1.5"/>
+//     <rgb name="diffuse_reflectance" value="0.1, 0.27, 0.36"/>
+//   </bsdf>
+//   <bsdf type="roughplastic">
+//     <string name="distribution" value="ggx"/><float name="alpha" value="0.3"/>
+//     <boolean name="nonlinear" value="true"/>
+//     <texture name="diffuse_reflectance" type="bitmap"><string name="filename" value="wood.jpg"/></texture>
+//   </bsdf>
+#include <array>
+#include <memory>
+
+#include "spectra/bsdf.h"
+#include "spectra/microfacet.h"
+#include "spectra/scene_description.h"
+#include "spectra/texture.h"
+
+namespace spectra {
+
+// The precomputed coating terms (above), exposed for the tests.
+struct RoughCoating {
+  static constexpr int kResolution = 64;                // Mitsuba's MI_ROUGH_TRANSMITTANCE_RES
+  std::array<float, kResolution> external_transmittance;  // T(μ_j), μ_j = j / 63
+  std::array<float, kResolution> internal_albedo;         // R(μ_j), from inside
+  float internal_reflectance = 0;                         // R_int = 2 mean_j(μ_j R(μ_j))
+  // T at any μ in [0, 1], linear between the nodes.
+  float transmittance(float cos_theta) const;
+};
+// The tables for the distribution's type and alpha (its sample_visible flag does not matter).
+RoughCoating precompute_rough_coating(const MicrofacetDistribution& distribution, float eta);
+
+// eta in [kPlasticMinEta, kPlasticMaxEta] and ≠ 1, an isotropic distribution, diffuse_reflectance
+// required, specular_reflectance may be null (a factor of 1). std::invalid_argument otherwise.
+std::unique_ptr<Bsdf> make_roughplastic_bsdf(float eta, const MicrofacetDistribution& distribution,
+                                             std::shared_ptr<const Texture> diffuse_reflectance,
+                                             std::shared_ptr<const Texture> specular_reflectance,
+                                             bool nonlinear);
+
+// Builds the plugin from its scene node; SceneError at the parameter's file:line on bad input.
+std::unique_ptr<Bsdf> build_roughplastic_bsdf(const SceneNode& node);
+
+}  // namespace spectra
