@@ -37,6 +37,7 @@ SCENES = [
     ("blackbody_plane", 4096),
     ("rough_envmap", 4096),
     ("glass_checker", 4096),
+    ("roughplastic_envmap", 4096),
 ]
 
 

@@ -149,5 +149,19 @@ TEST(PeerImage, GlassControlFails) {
   EXPECT_GT(compare_with_peer(kGlass, {"value=\"1.5\"", "value=\"1.6\""}), kGlass.floor_multiple);
 }
 
+// Two roughplastic spheres under sky.exr: the left one names no `distribution` (both renderers'
+// default, Beckmann), alpha 0.15, index 1.5; the right one GGX, alpha 0.35, index 1.9, nonlinear,
+// with a specular factor. Checks the coating's glossy lobe and its precomputed transmittance and
+// internal reflectance tables (T(μ), R_int) against Mitsuba's, and the default distribution.
+const PeerCheck kRoughPlastic{"roughplastic_envmap", 256, 0.01, 2.0};
+TEST(PeerImage, RoughPlasticUnderEnvmap) { compare_with_peer(kRoughPlastic); }
+
+// Control: GGX instead of the default on the left sphere must fail.
+TEST(PeerImage, RoughPlasticControlFails) {
+  EXPECT_GT(compare_with_peer(kRoughPlastic, {"<float name=\"alpha\" value=\"0.15\"/>",
+                                              "<string name=\"distribution\" value=\"ggx\"/><float name=\"alpha\" value=\"0.15\"/>"}),
+            kRoughPlastic.floor_multiple);
+}
+
 }  // namespace
 }  // namespace spectra

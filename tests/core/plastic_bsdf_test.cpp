@@ -13,6 +13,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <functional>
 #include <random>
 #include <string>
@@ -686,6 +687,20 @@ TEST(RoughPlasticBuilder, ErrorsNameFileLineAndParameter) {
   EXPECT_THROW(make_roughplastic_bsdf(1.5f, MicrofacetDistribution(0.1f, 0.2f), constant(0.5f), nullptr, false),
                std::invalid_argument);
   EXPECT_THROW(make_roughplastic_bsdf(1.5f, isotropic(kGgx, 0.1f), nullptr, nullptr, false), std::invalid_argument);
+}
+
+TEST(RoughPlasticBuilder, ThirdPartyStaircaseBuilds) {
+  // bb_staircase2 (Mitsuba 0.5 syntax, upgraded in memory) has two GGX roughplastic materials
+  // with JPEG textures; it stopped at the unknown plugin before roughplastic existed.
+  const std::string path = SPECTRA_SHARED_DIR "/thirdparty-scenes/bb_staircase2/staircase2/scene.xml";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "no " << path;
+  std::string error = "(no error)";
+  try {
+    build_scene(load_scene_description(path));
+  } catch (const std::exception& e) {
+    error = e.what();
+  }
+  EXPECT_EQ(error, "(no error)");
 }
 
 }  // namespace
