@@ -133,7 +133,7 @@ TEST(Reciprocity, RoughPlastic) {
   for (const char* xml :
        {R"(<bsdf type="roughplastic"><rgb name="diffuse_reflectance" value="0.2, 0.6, 0.9"/><float name="alpha" value="0.2"/></bsdf>)",
         R"(<bsdf type="roughplastic"><string name="distribution" value="ggx"/><float name="alpha" value="0.5"/><float name="int_ior" value="1.9"/><boolean name="nonlinear" value="true"/></bsdf>)"}) {
-    const auto b = build_roughplastic_bsdf(node_of(xml));
+    const auto b = build_roughplastic_bsdf(bsdf_node(xml));
     const Counts c = check_reciprocity(*b, {});
     EXPECT_GT(c.reflection, 1000) << xml;
     EXPECT_EQ(c.transmission, 0);

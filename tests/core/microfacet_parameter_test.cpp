@@ -13,23 +13,16 @@
 
 #include <cmath>
 #include <cstdio>
-#include <vector>
 
+#include "bsdf_test_helpers.h"
 #include "spectra/bsdfs/roughconductor.h"
 #include "spectra/bsdfs/roughdielectric.h"
-#include "spectra/scene_description.h"
 
 namespace spectra {
 namespace {
 
 constexpr double kPiD = 3.14159265358979323846;
 const SurfaceInteraction kSi{};
-
-const SceneNode& node_of(const std::string& bsdf_xml) {
-  static std::vector<SceneDescription> keep;  // nodes live as long as their description
-  keep.push_back(parse_scene_description("<scene version=\"3.0.0\">" + bsdf_xml + "</scene>", "inline.xml"));
-  return *keep.back().root->children.at(0);
-}
 
 // D(h) G1(h)² / (4 cos θ) for an isotropic α at polar angle θ of h (= wi = wo).
 double specular_peak(bool beckmann, double alpha, double theta) {
@@ -52,9 +45,9 @@ Vec3 direction(double theta) { return Vec3(float(std::sin(theta) * 0.6), float(s
 
 TEST(MicrofacetParameter, RoughConductorDefaultsToBeckmann) {
   // A mirror microsurface (no material: F = 1), so eval is the bare D G1² / (4 cos θ).
-  const auto b = build_roughconductor_bsdf(node_of(R"(<bsdf type="roughconductor"><float name="alpha" value="0.3"/></bsdf>)"));
+  const auto b = build_roughconductor_bsdf(test::bsdf_node(R"(<bsdf type="roughconductor"><float name="alpha" value="0.3"/></bsdf>)"));
   const auto ggx = build_roughconductor_bsdf(
-      node_of(R"(<bsdf type="roughconductor"><string name="distribution" value="ggx"/><float name="alpha" value="0.3"/></bsdf>)"));
+      test::bsdf_node(R"(<bsdf type="roughconductor"><string name="distribution" value="ggx"/><float name="alpha" value="0.3"/></bsdf>)"));
   EXPECT_NE(b->to_string().find("beckmann("), std::string::npos) << b->to_string();
   for (double theta_deg : {20.0, 30.0, 40.0}) {
     const double theta = theta_deg * kPiD / 180;
@@ -75,8 +68,8 @@ TEST(MicrofacetParameter, RoughDielectricDefaultsToBeckmann) {
   // Reflection at wi = wo = h: the Fresnel factor is the same for both distributions, so the
   // ratio default / ggx must be the ratio of the closed forms.
   const auto b = build_roughdielectric_bsdf(
-      node_of(R"(<bsdf type="roughdielectric"><float name="alpha" value="0.3"/><float name="int_ior" value="1.5"/></bsdf>)"));
-  const auto ggx = build_roughdielectric_bsdf(node_of(
+      test::bsdf_node(R"(<bsdf type="roughdielectric"><float name="alpha" value="0.3"/><float name="int_ior" value="1.5"/></bsdf>)"));
+  const auto ggx = build_roughdielectric_bsdf(test::bsdf_node(
       R"(<bsdf type="roughdielectric"><string name="distribution" value="ggx"/><float name="alpha" value="0.3"/><float name="int_ior" value="1.5"/></bsdf>)"));
   EXPECT_NE(b->to_string().find("beckmann("), std::string::npos) << b->to_string();
   for (double theta_deg : {20.0, 30.0, 40.0}) {
