@@ -519,25 +519,20 @@ class AsciiReader {
     return std::string_view(start, static_cast<size_t>(p_ - start));
   }
 
-  double real(const PlyElement& e) {
+  // The next token as a T, all of it; `what` names T in the message.
+  template <typename T>
+  T parse_token(const PlyElement& e, const char* what) {
     std::string_view t = token(e);
     if (t.size() > 1 && t[0] == '+') t.remove_prefix(1);  // from_chars rejects a leading '+'
-    double v = 0;
+    T v = 0;
     const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
     if (ec != std::errc() || ptr != t.data() + t.size())
-      fail_here("invalid number '" + std::string(t) + "' in element '" + e.name + "'", t.data());
+      fail_here("invalid " + std::string(what) + " '" + std::string(t) + "' in element '" + e.name + "'", t.data());
     return v;
   }
 
-  int64_t integer(const PlyElement& e) {
-    std::string_view t = token(e);
-    if (t.size() > 1 && t[0] == '+') t.remove_prefix(1);
-    int64_t v = 0;
-    const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
-    if (ec != std::errc() || ptr != t.data() + t.size())
-      fail_here("invalid integer '" + std::string(t) + "' in element '" + e.name + "'", t.data());
-    return v;
-  }
+  double real(const PlyElement& e) { return parse_token<double>(e, "number"); }
+  int64_t integer(const PlyElement& e) { return parse_token<int64_t>(e, "integer"); }
 
   int64_t list_length(const PlyElement& e) {
     const char* at = p_;
