@@ -138,6 +138,27 @@ PolarizedAmplitudes<long double> airy_film_amplitudes(
     long double cos_theta_i, long double eta_ambient, std::complex<long double> film_ior,
     long double thickness_nm, std::complex<long double> substrate_ior, long double wavelength_nm);
 
+// Four films evaluated together, one per SIMD lane: the renderer's four hero wavelengths, each
+// with its own indices (a dispersive film or substrate) and, in general, its own angle and
+// thickness. Same formulas and hard cases as AiryFilm<double>, in real arithmetic on four
+// lanes at once (thin_film.cpp; each complex number is two 4-wide registers, sin, cos and exp are
+// 4-wide polynomials, core/src/optics/lanes.h). The rare lanes that need the characteristic-
+// matrix form (near the film's critical angle, see above) or a phase beyond 1e6 rad take the
+// scalar code. Agrees with AiryFilm<double> to 1e-12 (thin_film_lanes_test).
+constexpr int kAiryLanes = 4;
+struct alignas(32) AiryFilmLanesInput {
+  double cos_theta_i[kAiryLanes];    // cosine of the incidence angle in the ambient, [0, 1]
+  double eta_ambient[kAiryLanes];    // real ambient index (> 0)
+  double film_n[kAiryLanes], film_k[kAiryLanes];            // film index n + ik
+  double thickness_nm[kAiryLanes];   // ≥ 0
+  double substrate_n[kAiryLanes], substrate_k[kAiryLanes];  // substrate index n + ik
+  double wavelength_nm[kAiryLanes];  // vacuum wavelength (> 0)
+};
+struct alignas(32) PolarizedRTLanes {
+  double R_s[kAiryLanes], R_p[kAiryLanes], T_s[kAiryLanes], T_p[kAiryLanes];
+};
+PolarizedRTLanes airy_film_lanes(const AiryFilmLanesInput& in);
+
 // Thin-walled film: the ambient medium on both sides (a soap bubble wall, a free-standing film in
 // air). R is what the wall reflects, T what it transmits into the ambient behind it (the
 // direction is unchanged, as for any parallel slab); 1 − R − T is absorbed by the film.

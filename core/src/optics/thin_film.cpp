@@ -1,5 +1,6 @@
 #include "spectra/thin_film.h"
 
+#include "optics/lanes.h"
 #include "optics/stratified.h"
 
 namespace spectra {
@@ -124,6 +125,246 @@ PolarizedAmplitudes<F> AiryFilm<F>::amplitudes(F thickness_nm, F wavelength_nm) 
     t[i] = F(4) * c.y0 * mul(c.y1, div(e_i_delta, den));  // t₀₁t₁₂e^{iδ}/(1 + r₀₁r₁₂e^{2iδ})
   }
   return {r[0], r[1], t[0], mul(t[1], t_p_to_electric_)};
+}
+
+// ---- four lanes ---------------------------------------------------------------------------
+// The algebra of AiryFilm<double> (the cleared Airy sum), in four lanes and with fewer
+// divisions and square roots, which dominate its cost:
+// - the p channel is evaluated with its admittances y₀ = cosθ₀/n₀, y₁ = N₁cosθ₁/N₁²,
+//   y₂ = N₂cosθ₂/N₂² all multiplied by s = n₀N₁²N₂², which removes their three divisions:
+//   r = (U + V e^{2iδ})/(P + Q e^{2iδ}) is a ratio of two forms of degree 2 in (y₀, y₁, y₂), so
+//   any complex s leaves it unchanged, and T = 16 y₀ Re(y₂)|y₁|² |e^{iδ}|²/|den|² becomes
+//   16 cosθ₀ n₀³ Re(N₂cosθ₂ conj N₂²) |N₁cosθ₁|² |N₁²|² |N₂²|² |e^{iδ}|²/|s² den|²
+//   (for a real s > 0 simply 16 y₀ y₂ y₁²/|den|² of the scaled admittances);
+// - R and T of both polarisations share one division, and N cosθ of the film and the substrate
+//   another;
+// - when no lane absorbs (k = 0 in the film and the substrate) and the wave propagates in both
+//   (N² − n₀² sin²θ₀ > 0, no total internal reflection), every admittance is real and
+//   |e^{iδ}| = 1: the sum is evaluated in real arithmetic, N cosθ is one square root, and only
+//   sin 2δ and cos 2δ are needed. Otherwise every lane takes the complex path, itself four-wide.
+namespace {
+
+using lanes::C4;
+using lanes::D4;
+using lanes::M4;
+
+// The lanes switch to the matrix form for a band ten times wider than AiryFilm<double> does
+// (thin_film.h): within it the cleared sum loses up to ε/tolerance ≈ 2e-13 to cancellation, and
+// the rare lanes there (near the film's critical angle, or thin films near grazing incidence)
+// are better served by the scalar matrix form, exact to rounding.
+constexpr double kLanesTolerance = 10 * kAiryTolerance<double>;
+constexpr double kLanesTolerance2 = kLanesTolerance * kLanesTolerance;
+
+// The radicand of optics_detail::n_cos_theta, with the same expression (so the same rounding of
+// the difference that vanishes at a critical angle, where the result depends on it as √ε).
+C4 n_cos_theta_squared(C4 ior, D4 eta_ambient, D4 n_cos_ambient) {
+  const D4 n = ior.re, k = ior.im;
+  const D4 re = (n - eta_ambient) * (n + eta_ambient) - k * k + n_cos_ambient * n_cos_ambient;
+  return {re, lanes::abs(2.0 * n * k)};
+}
+
+// t = √((|z| + |x|)/2) of lanes::sqrt_upper. A medium without absorption in any lane has
+// |z| = |x|, and t = √|x| exactly as the general formula would give it.
+D4 half_sum_root(C4 z) {
+  const D4 abs_x = lanes::abs(z.re);
+  if (!lanes::any(z.im != 0.0)) return lanes::sqrt(abs_x);
+  return lanes::sqrt(0.5 * (lanes::sqrt(z.re * z.re + z.im * z.im) + abs_x));
+}
+
+// The principal roots (lanes::sqrt_upper) of z1 and z2, with one division for both.
+void sqrt_upper_pair(C4 z1, C4 z2, C4& root1, C4& root2) {
+  using lanes::broadcast;
+  using lanes::select;
+  const D4 t1 = half_sum_root(z1), t2 = half_sum_root(z2);
+  D4 other1 = broadcast(0.0), other2 = broadcast(0.0);  // y / 2t, and 0 where y = 0
+  if (lanes::any((z1.im != 0.0) | (z2.im != 0.0))) {
+    const M4 zero1 = t1 == 0.0, zero2 = t2 == 0.0;
+    const D4 t1_safe = select(zero1, broadcast(1.0), t1), t2_safe = select(zero2, broadcast(1.0), t2);
+    const D4 half_inv = 0.5 / (t1_safe * t2_safe);
+    other1 = select(zero1, broadcast(0.0), z1.im * (t2_safe * half_inv));
+    other2 = select(zero2, broadcast(0.0), z2.im * (t1_safe * half_inv));
+  }
+  const M4 right1 = z1.re >= 0.0, right2 = z2.re >= 0.0;
+  root1 = {select(right1, t1, other1), select(right1, other1, t1)};
+  root2 = {select(right2, t2, other2), select(right2, other2, t2)};
+}
+
+// The parts of every lane that both paths share.
+struct LaneSetup {
+  D4 c0, eta0, n_cos0, kd;
+  C4 film_n2, substrate_n2;
+  C4 film_radicand, substrate_radicand;  // (N cosθ)²
+};
+
+// The lanes whose cleared sum is a near 0/0 (singular_s, singular_p) get the characteristic-
+// matrix form of the scalar code, from the unscaled admittances.
+void matrix_form_lanes(const LaneSetup& L, C4 film_n_cos, C4 substrate_n_cos, M4 singular_s,
+                       M4 singular_p, PolarizedRTLanes& out) {
+  using optics_detail::div;
+  for (int i = 0; i < kAiryLanes; ++i) {
+    const std::complex<double> y1(film_n_cos.re[i], film_n_cos.im[i]);
+    const std::complex<double> y2(substrate_n_cos.re[i], substrate_n_cos.im[i]);
+    if (singular_s[i]) {
+      const auto m = matrix_form<double>(L.n_cos0[i], y1, y2, 1.0, y1, L.kd[i]);
+      out.R_s[i] = m.R, out.T_s[i] = m.T;
+    }
+    if (singular_p[i]) {
+      const std::complex<double> film_n2(L.film_n2.re[i], L.film_n2.im[i]);
+      const std::complex<double> substrate_n2(L.substrate_n2.re[i], L.substrate_n2.im[i]);
+      const auto m = matrix_form<double>(L.c0[i] / L.eta0[i], div(y1, film_n2), div(y2, substrate_n2),
+                                         film_n2, y1, L.kd[i]);
+      out.R_p[i] = m.R, out.T_p[i] = m.T;
+    }
+  }
+}
+
+// sin x and cos x, with the scalar functions for the lanes beyond the range of lanes::sincos.
+// Inlined: passed by reference through memory, the four-wide results would cost a round trip.
+[[gnu::always_inline]] inline void sincos_any(D4 x, D4& sin_x, D4& cos_x) {
+  lanes::sincos(x, sin_x, cos_x);
+  if (!lanes::any(lanes::abs(x) > lanes::kSincosMaxArgument)) return;
+  for (int i = 0; i < kAiryLanes; ++i)
+    if (std::abs(x[i]) > lanes::kSincosMaxArgument) {
+      sin_x[i] = std::sin(x[i]);
+      cos_x[i] = std::cos(x[i]);
+    }
+}
+
+// R = |U + V e|²/|den|², T = T_numerator |e^{iδ}|²/|den|² for both polarisations (den = P + Q e,
+// e = e^{2iδ}), from num2 = |U + V e|² and den2 = |den|², with one division. Near 0/0 lanes
+// (den2 ≤ near_singular) are left to matrix_form_lanes; their den2 is replaced by 1 so that
+// nothing divides by 0.
+void powers_lanes(const D4 (&num2)[2], const D4 (&den2)[2], const D4 (&T_numerator)[2],
+                  const D4 (&near_singular)[2], D4 transmitted_phase, PolarizedRTLanes& out,
+                  M4& singular_s, M4& singular_p) {
+  using lanes::broadcast;
+  using lanes::select;
+  singular_s = den2[0] <= near_singular[0];
+  singular_p = den2[1] <= near_singular[1];
+  const D4 safe_s = select(singular_s, broadcast(1.0), den2[0]);
+  const D4 safe_p = select(singular_p, broadcast(1.0), den2[1]);
+  const D4 inv_both = 1.0 / (safe_s * safe_p);
+  const D4 inv_s = safe_p * inv_both, inv_p = safe_s * inv_both;
+  lanes::store(out.R_s, num2[0] * inv_s);
+  lanes::store(out.T_s, T_numerator[0] * transmitted_phase * inv_s);
+  lanes::store(out.R_p, num2[1] * inv_p);
+  lanes::store(out.T_p, T_numerator[1] * transmitted_phase * inv_p);
+}
+
+// ---- lossless, propagating: real admittances
+struct RealChannelLanes {
+  D4 P, Q, U, V, T_numerator, near_singular;
+};
+
+RealChannelLanes prepare_real(D4 y0, D4 y1, D4 y2) {
+  const D4 a = y0 + y1, a_minus = y0 - y1, b = y1 + y2, b_minus = y1 - y2;
+  const D4 P = a * b;
+  return {P, a_minus * b_minus, a_minus * b, b_minus * a, 16.0 * y0 * y2 * (y1 * y1),
+          kLanesTolerance2 * (P * P)};
+}
+
+PolarizedRTLanes lossless_lanes(const LaneSetup& L) {
+  const D4 film_n_cos = lanes::sqrt(L.film_radicand.re);
+  const D4 substrate_n_cos = lanes::sqrt(L.substrate_radicand.re);
+  // p, with every admittance times the real s = n₀ n₁² n₂² > 0.
+  const D4 n1_2 = L.film_n2.re, n2_2 = L.substrate_n2.re;
+  const RealChannelLanes ch[2] = {
+      prepare_real(L.n_cos0, film_n_cos, substrate_n_cos),
+      prepare_real(L.c0 * (n1_2 * n2_2), L.eta0 * (film_n_cos * n2_2), L.eta0 * (substrate_n_cos * n1_2))};
+  D4 sin_2delta, cos_2delta;
+  sincos_any(2.0 * L.kd * film_n_cos, sin_2delta, cos_2delta);
+  // |x + y e^{2iδ}|² with real x, y: (x + y cos 2δ)² + (y sin 2δ)², not expanded, whose
+  // rounding would grow with the square of the cancellation in a near 0/0 denominator.
+  D4 num2[2], den2[2], T_numerator[2], near_singular[2];
+  for (int c = 0; c < 2; ++c) {
+    const D4 den_re = ch[c].P + ch[c].Q * cos_2delta, den_im = ch[c].Q * sin_2delta;
+    const D4 num_re = ch[c].U + ch[c].V * cos_2delta, num_im = ch[c].V * sin_2delta;
+    den2[c] = den_re * den_re + den_im * den_im;
+    num2[c] = num_re * num_re + num_im * num_im;
+    T_numerator[c] = ch[c].T_numerator;
+    near_singular[c] = ch[c].near_singular;
+  }
+  PolarizedRTLanes out;
+  M4 singular_s, singular_p;
+  powers_lanes(num2, den2, T_numerator, near_singular, lanes::broadcast(1.0), out, singular_s,
+               singular_p);
+  if (lanes::any(singular_s | singular_p)) {
+    const D4 zero = lanes::broadcast(0.0);
+    matrix_form_lanes(L, {film_n_cos, zero}, {substrate_n_cos, zero}, singular_s, singular_p, out);
+  }
+  return out;
+}
+
+// ---- general: complex admittances
+struct ComplexChannelLanes {
+  C4 P, Q, U, V;
+  D4 T_numerator, near_singular;
+};
+
+ComplexChannelLanes prepare_complex(C4 y0, C4 y1, C4 y2, D4 T_numerator) {
+  const C4 a = y0 + y1, a_minus = y0 - y1, b = y1 + y2, b_minus = y1 - y2;
+  return {a * b, a_minus * b_minus, a_minus * b, b_minus * a, T_numerator,
+          kLanesTolerance2 * lanes::norm(a) * lanes::norm(b)};
+}
+
+PolarizedRTLanes complex_lanes(const LaneSetup& L) {
+  C4 film_n_cos, substrate_n_cos;
+  sqrt_upper_pair(L.film_radicand, L.substrate_radicand, film_n_cos, substrate_n_cos);
+  const D4 film_n_cos2 = lanes::norm(film_n_cos);
+  const D4 zero = lanes::broadcast(0.0);
+  // p, with every admittance times s = n₀N₁²N₂² (above).
+  const D4 Re_y2_conj_n2 =
+      substrate_n_cos.re * L.substrate_n2.re + substrate_n_cos.im * L.substrate_n2.im;
+  const ComplexChannelLanes ch[2] = {
+      prepare_complex({L.n_cos0, zero}, film_n_cos, substrate_n_cos,
+                      16.0 * L.n_cos0 * substrate_n_cos.re * film_n_cos2),
+      prepare_complex(L.c0 * (L.film_n2 * L.substrate_n2), L.eta0 * (film_n_cos * L.substrate_n2),
+                      L.eta0 * (substrate_n_cos * L.film_n2),
+                      16.0 * L.c0 * (L.eta0 * L.eta0 * L.eta0) * Re_y2_conj_n2 * film_n_cos2 *
+                          lanes::norm(L.film_n2) * lanes::norm(L.substrate_n2))};
+  // e^{iδ}, δ = k₀d N₁cosθ₁ (Im δ ≥ 0, so |e^{iδ}| ≤ 1).
+  const C4 delta = L.kd * film_n_cos;
+  D4 sin_delta, cos_delta;
+  sincos_any(delta.re, sin_delta, cos_delta);
+  const D4 magnitude =
+      lanes::any(delta.im != 0.0) ? lanes::exp_nonpositive(-delta.im) : lanes::broadcast(1.0);
+  const C4 e_i_delta{magnitude * cos_delta, magnitude * sin_delta};
+  const C4 e_2i_delta = e_i_delta * e_i_delta;
+  D4 num2[2], den2[2], T_numerator[2], near_singular[2];
+  for (int c = 0; c < 2; ++c) {
+    den2[c] = lanes::norm(ch[c].P + ch[c].Q * e_2i_delta);
+    num2[c] = lanes::norm(ch[c].U + ch[c].V * e_2i_delta);
+    T_numerator[c] = ch[c].T_numerator;
+    near_singular[c] = ch[c].near_singular;
+  }
+  PolarizedRTLanes out;
+  M4 singular_s, singular_p;
+  powers_lanes(num2, den2, T_numerator, near_singular, lanes::norm(e_i_delta), out, singular_s,
+               singular_p);
+  if (lanes::any(singular_s | singular_p))
+    matrix_form_lanes(L, film_n_cos, substrate_n_cos, singular_s, singular_p, out);
+  return out;
+}
+
+}  // namespace
+
+PolarizedRTLanes airy_film_lanes(const AiryFilmLanesInput& in) {
+  using lanes::load;
+  LaneSetup L;
+  const D4 cos_abs = lanes::abs(load(in.cos_theta_i));
+  L.c0 = lanes::select(cos_abs < 1.0, cos_abs, lanes::broadcast(1.0));
+  L.eta0 = load(in.eta_ambient);
+  L.n_cos0 = L.eta0 * L.c0;
+  L.kd = optics_detail::kTwoPi<double> * load(in.thickness_nm) / load(in.wavelength_nm);
+  const C4 film{load(in.film_n), load(in.film_k)};
+  const C4 substrate{load(in.substrate_n), load(in.substrate_k)};
+  L.film_n2 = film * film;
+  L.substrate_n2 = substrate * substrate;
+  L.film_radicand = n_cos_theta_squared(film, L.eta0, L.n_cos0);
+  L.substrate_radicand = n_cos_theta_squared(substrate, L.eta0, L.n_cos0);
+  const M4 complex = (L.film_radicand.im != 0.0) | (L.substrate_radicand.im != 0.0) |
+                     (L.film_radicand.re <= 0.0) | (L.substrate_radicand.re <= 0.0);
+  return lanes::any(complex) ? complex_lanes(L) : lossless_lanes(L);
 }
 
 template class AiryFilm<float>;

@@ -1,0 +1,229 @@
+// The four-lane Airy film (airy_film_lanes, thin_film.h) against two references:
+// - the tmm package (tests/core/tmm_reference_cases.h, computed independently with the transfer
+//   matrix method): every one-layer hard case, each at its own tolerance;
+// - the scalar complex path, AiryFilm<double> one wavelength at a time: the same physics in
+//   another formulation (std::complex values, libm's sin, cos, exp and hypot, Smith's division),
+//   on a large randomized set of hard inputs, to 1e-12.
+// And the lane elementary functions (optics/lanes.h) against libm.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include "core/tmm_reference_cases.h"
+#include "optics/lanes.h"
+#include "spectra/thin_film.h"
+
+namespace {
+
+using namespace spectra;
+constexpr double kPi = 3.14159265358979323846;
+
+struct LaneCase {
+  double cos_theta, eta_ambient;
+  std::complex<double> film;
+  double thickness_nm;
+  std::complex<double> substrate;
+  double wavelength_nm;
+};
+
+PolarizedRTLanes evaluate(const LaneCase (&c)[kAiryLanes]) {
+  AiryFilmLanesInput in;
+  for (int i = 0; i < kAiryLanes; ++i) {
+    in.cos_theta_i[i] = c[i].cos_theta;
+    in.eta_ambient[i] = c[i].eta_ambient;
+    in.film_n[i] = c[i].film.real();
+    in.film_k[i] = c[i].film.imag();
+    in.thickness_nm[i] = c[i].thickness_nm;
+    in.substrate_n[i] = c[i].substrate.real();
+    in.substrate_k[i] = c[i].substrate.imag();
+    in.wavelength_nm[i] = c[i].wavelength_nm;
+  }
+  return airy_film_lanes(in);
+}
+
+TEST(ThinFilmLanes, MatchesTmmOnEveryOneLayerCase) {
+  int checked = 0;
+  for (const auto& c : tmm_reference::cases()) {
+    if (c.layers.size() != 1) continue;
+    const auto& L = c.layers[0];
+    // The case in lane 1, unrelated films in the others: lanes must not interact.
+    LaneCase lanes[kAiryLanes];
+    for (int i = 0; i < kAiryLanes; ++i)
+      lanes[i] = {0.3 + 0.2 * i, 1.0, {1.4, 0.0}, 250.0 * i, {1.5, 0.0}, 400.0 + 50 * i};
+    lanes[1] = {c.cos_theta_i, c.eta_ambient, {L.n, L.k}, L.thickness_nm, c.substrate,
+                c.wavelength_nm};
+    const PolarizedRTLanes f = evaluate(lanes);
+    EXPECT_NEAR(f.R_s[1], c.R_s, c.tolerance) << c.name;
+    EXPECT_NEAR(f.R_p[1], c.R_p, c.tolerance) << c.name;
+    EXPECT_NEAR(f.T_s[1], c.T_s, c.tolerance) << c.name;
+    EXPECT_NEAR(f.T_p[1], c.T_p, c.tolerance) << c.name;
+    ++checked;
+  }
+  EXPECT_GE(checked, 20);
+}
+
+// Draws from the hard cases of ARCHITECTURE.md: normal and grazing incidence (89.9°, 90°,
+// cos θ down to 1e-12), exactly the critical angle at the substrate and inside the film
+// (frustrated TIR), beyond it, film index equal to the ambient or the substrate, thickness 0
+// up to 20 µm, absorbing films (k up to 5), conductor substrates, thin-walled films.
+class HardCases {
+ public:
+  explicit HardCases(uint32_t seed) : rng_(seed) {}
+
+  // lossless: k = 0 in the film and the substrate (the real-arithmetic path of airy_film_lanes
+  // when no lane has total internal reflection either).
+  LaneCase next(bool lossless = false) {
+    LaneCase c;
+    c.eta_ambient = pick({1.0, 1.0, 1.33, 1.5, uniform(1.0, 2.5)});
+    c.wavelength_nm = uniform(360, 830);
+    // Film.
+    const int film_kind = int(uniform(0, 6));
+    double n = uniform(1.0, 3.0);
+    if (film_kind == 1) n = c.eta_ambient;
+    if (film_kind == 2) n = uniform(0.2, 1.0);       // below the ambient: TIR inside the film
+    if (film_kind == 3) n = uniform(1.0, c.eta_ambient);
+    double k = 0;
+    const double k_kind = uniform(0, 1);
+    if (k_kind > 0.6) k = std::pow(10.0, uniform(-5, -1));
+    if (k_kind > 0.85) k = uniform(0.5, 5.0);
+    if (lossless) k = 0;
+    c.film = {n, k};
+    // Substrate.
+    const int sub_kind = int(uniform(0, 5));
+    if (sub_kind == 0) c.substrate = {uniform(1.0, 2.5), 0.0};
+    if (sub_kind == 1) c.substrate = {c.eta_ambient, 0.0};  // thin-walled
+    if (sub_kind == 2)  // conductor
+      c.substrate = lossless ? std::complex<double>(uniform(1.0, 2.5), 0.0)
+                             : std::complex<double>(uniform(0.1, 2.0), uniform(1.0, 8.0));
+    if (sub_kind == 3) c.substrate = {uniform(1.0, c.eta_ambient), 0.0};     // TIR possible
+    if (sub_kind == 4) c.substrate = {n, k};  // film matching the substrate
+    // Thickness.
+    c.thickness_nm = pick({0.0, uniform(0, 1500), uniform(0, 1500), uniform(0, 20),
+                           uniform(1500, 20000), 20000.0});
+    // Angle.
+    const int angle_kind = int(uniform(0, 9));
+    c.cos_theta = uniform(0, 1);
+    if (angle_kind == 1) c.cos_theta = 1.0;
+    if (angle_kind == 2) c.cos_theta = pick({0.0, std::cos(89.9 * kPi / 180), std::cos(kPi / 2)});
+    if (angle_kind == 3) c.cos_theta = std::pow(10.0, uniform(-12, -2));
+    if (angle_kind == 4 || angle_kind == 5) {
+      // Exactly (to rounding) the critical angle of the film or of the substrate, or just
+      // around it.
+      const double target = angle_kind == 4 ? c.film.real() : c.substrate.real();
+      const double ratio = target / c.eta_ambient;
+      if (ratio < 1) {
+        c.cos_theta = std::sqrt((1 - ratio) * (1 + ratio));
+        if (uniform(0, 1) < 0.5) c.cos_theta *= 1 + uniform(-1e-6, 1e-6);
+        c.cos_theta = std::min(c.cos_theta, 1.0);
+      }
+    }
+    return c;
+  }
+
+ private:
+  double uniform(double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng_); }
+  double pick(std::initializer_list<double> v) {
+    return *(v.begin() + std::uniform_int_distribution<int>(0, int(v.size()) - 1)(rng_));
+  }
+  std::mt19937 rng_;
+};
+
+TEST(ThinFilmLanes, MatchesTheScalarComplexPathOnRandomHardCases) {
+  HardCases gen(20261213);
+  constexpr int kCalls = 100000;
+  double worst = 0;
+  int real_path_calls = 0;
+  const auto propagating = [](const LaneCase& x) {
+    const double sin2 = (1 - x.cos_theta) * (1 + x.cos_theta) * x.eta_ambient * x.eta_ambient;
+    return x.film.imag() == 0 && x.substrate.imag() == 0 && x.film.real() * x.film.real() > sin2 &&
+           x.substrate.real() * x.substrate.real() > sin2;
+  };
+  for (int call = 0; call < kCalls; ++call) {
+    // Every other call has four lossless lanes without total internal reflection (the
+    // real-arithmetic path, down to just below the critical angles); the others mix every kind
+    // (the complex path).
+    LaneCase c[kAiryLanes];
+    for (auto& x : c) {
+      x = gen.next(call % 2 == 0);
+      while (call % 2 == 0 && !propagating(x)) x = gen.next(true);
+    }
+    bool real_path = true;
+    for (const auto& x : c) real_path = real_path && propagating(x);
+    real_path_calls += real_path;
+    const PolarizedRTLanes f = evaluate(c);
+    for (int i = 0; i < kAiryLanes; ++i) {
+      const PolarizedRT<double> ref =
+          AiryFilm<double>(c[i].cos_theta, c[i].eta_ambient, c[i].film, c[i].substrate)(
+              c[i].thickness_nm, c[i].wavelength_nm);
+      const double e = std::max({std::abs(f.R_s[i] - ref.R_s), std::abs(f.R_p[i] - ref.R_p),
+                                 std::abs(f.T_s[i] - ref.T_s), std::abs(f.T_p[i] - ref.T_p)});
+      worst = std::max(worst, std::isfinite(e) ? e : 1.0);
+      ASSERT_TRUE(std::isfinite(f.R_s[i]) && std::isfinite(f.R_p[i]) && std::isfinite(f.T_s[i]) &&
+                  std::isfinite(f.T_p[i]))
+          << "call " << call << " lane " << i;
+      ASSERT_LE(e, 1e-12) << "cos " << c[i].cos_theta << " n0 " << c[i].eta_ambient << " film "
+                          << c[i].film << " d " << c[i].thickness_nm << " sub " << c[i].substrate
+                          << " lambda " << c[i].wavelength_nm << ": R_s " << f.R_s[i] << " vs "
+                          << ref.R_s << ", R_p " << f.R_p[i] << " vs " << ref.R_p << ", T_s "
+                          << f.T_s[i] << " vs " << ref.T_s << ", T_p " << f.T_p[i] << " vs "
+                          << ref.T_p;
+    }
+  }
+  std::printf("%d lanes (%d calls of four lossless, propagating lanes): max |lanes - "
+              "AiryFilm<double>| over R_s, R_p, T_s, T_p = %.3g\n",
+              kCalls * kAiryLanes, real_path_calls, worst);
+  EXPECT_GE(real_path_calls, kCalls / 2);
+}
+
+TEST(ThinFilmLanes, SincosMatchesLibm) {
+  std::mt19937 rng(7);
+  double worst = 0;
+  for (int i = 0; i < 200000; ++i) {
+    // Up to 2π·20 µm·5/360 nm ≈ 1750 rad, the films' phases, and beyond.
+    const double scale = std::pow(10.0, std::uniform_real_distribution<double>(-8, 5.9)(rng));
+    double x[4];
+    for (double& v : x) v = scale * std::uniform_real_distribution<double>(-1, 1)(rng);
+    lanes::D4 s, c;
+    lanes::sincos(lanes::load(x), s, c);
+    for (int j = 0; j < 4; ++j) {
+      worst = std::max({worst, std::abs(s[j] - std::sin(x[j])), std::abs(c[j] - std::cos(x[j]))});
+      ASSERT_NEAR(s[j], std::sin(x[j]), 4e-16 + 2e-16 * std::abs(std::sin(x[j]))) << x[j];
+      ASSERT_NEAR(c[j], std::cos(x[j]), 4e-16 + 2e-16 * std::abs(std::cos(x[j]))) << x[j];
+    }
+  }
+  // Exact multiples of π/2 come out as the nearest doubles' sines.
+  lanes::D4 s, c;
+  lanes::sincos(lanes::D4{0.0, kPi / 2, kPi, 3 * kPi / 2}, s, c);
+  EXPECT_EQ(s[0], 0.0);
+  EXPECT_EQ(c[0], 1.0);
+  EXPECT_NEAR(s[1], 1.0, 1e-16);
+  EXPECT_NEAR(c[2], -1.0, 1e-16);
+  EXPECT_NEAR(s[3], -1.0, 1e-16);
+  std::printf("sincos: max |error| against libm %.3g\n", worst);
+}
+
+TEST(ThinFilmLanes, ExpMatchesLibm) {
+  std::mt19937 rng(11);
+  double worst = 0;
+  for (int i = 0; i < 200000; ++i) {
+    double x[4];
+    for (double& v : x) v = -std::pow(10.0, std::uniform_real_distribution<double>(-10, 2.85)(rng));
+    const lanes::D4 e = lanes::exp_nonpositive(lanes::load(x));
+    for (int j = 0; j < 4; ++j) {
+      const double ref = std::exp(x[j]);
+      worst = std::max(worst, std::abs(e[j] - ref) / ref);
+      ASSERT_NEAR(e[j], ref, 1e-15 * ref) << x[j];  // a few ulp
+    }
+  }
+  const lanes::D4 e = lanes::exp_nonpositive(lanes::D4{0.0, -0.0, -708.0, -745.0});
+  EXPECT_EQ(e[0], 1.0);
+  EXPECT_EQ(e[1], 1.0);
+  EXPECT_NEAR(e[2], std::exp(-708.0), 1e-15 * std::exp(-708.0));
+  EXPECT_EQ(e[3], 0.0);  // subnormal in libm (5e-324), flushed here
+  std::printf("exp: max relative error against libm %.3g\n", worst);
+}
+
+}  // namespace
