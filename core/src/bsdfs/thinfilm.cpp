@@ -28,6 +28,9 @@ class ThinFilmTerm final : public FresnelTerm {
         thickness_(std::move(thickness)) {
     if (!ext_->dispersive()) constant_ext_ = float(ext_->eta(550.0));
     if (!film_->dispersive()) constant_film_ = float(film_->eta(550.0));
+    // make_thin_film_term checked k ≥ 0 over 360-830 nm, so a maximum of 0 is k = 0 everywhere
+    // (the common, lossless film): no spectrum lookup per sample.
+    film_k_zero_ = film_k_->max_value() == 0.0f;
   }
 
   std::shared_ptr<const IorSpectrum> ambient_ior() const override { return ext_; }
@@ -37,20 +40,31 @@ class ThinFilmTerm final : public FresnelTerm {
     // The texture's bounds were checked against [0, 20000] nm when the scene was built; the
     // clamp only keeps a NaN from a broken texture out of the optics.
     const float d = thickness_ ? std::clamp(thickness_->eval_float(si), 0.0f, kMaxThicknessNm) : thickness_nm_;
-    const SampledSpectrum k_film = film_k_->sample(w);
+    const SampledSpectrum k_film = film_k_zero_ ? SampledSpectrum(0.0f) : film_k_->sample(w);
     const bool from_substrate = cos_theta_i < 0;
-    const float cos_i = std::fabs(cos_theta_i);
-    FresnelRT out;
+    const double cos_i = std::fabs(double(cos_theta_i));
+    // All four hero wavelengths in one four-lane evaluation (airy_film_lanes, in double:
+    // thin_film.h gives the precision and cost).
+    AiryFilmLanesInput in;
     for (int i = 0; i < kNumWavelengths; ++i) {
       const float lambda = w.lambda_nm(i);
-      const float n_ext = ext_->dispersive() ? float(ext_->eta(lambda)) : constant_ext_;
-      const std::complex<float> film(film_->dispersive() ? float(film_->eta(lambda)) : constant_film_, k_film[i]);
+      const double n_ext = ext_->dispersive() ? ext_->eta(lambda) : double(constant_ext_);
+      in.cos_theta_i[i] = cos_i;
+      in.film_n[i] = film_->dispersive() ? film_->eta(lambda) : double(constant_film_);
+      in.film_k[i] = k_film[i];
+      in.thickness_nm[i] = d;
+      in.wavelength_nm[i] = lambda;
       // Seen from inside a dielectric substrate the stack reverses: substrate | film | exterior.
-      const PolarizedRT<float> f =
-          from_substrate ? airy_film(cos_i, n_substrate[i], film, d, {n_ext, 0.0f}, lambda)
-                         : airy_film(cos_i, n_ext, film, d, {n_substrate[i], k_substrate[i]}, lambda);
-      out.R[i] = std::clamp(f.R(), 0.0f, 1.0f);
-      out.T[i] = std::clamp(f.T(), 0.0f, 1.0f - out.R[i]);
+      in.eta_ambient[i] = from_substrate ? double(n_substrate[i]) : n_ext;
+      in.substrate_n[i] = from_substrate ? n_ext : double(n_substrate[i]);
+      in.substrate_k[i] = from_substrate ? 0.0 : double(k_substrate[i]);
+    }
+    const PolarizedRTLanes f = airy_film_lanes(in);
+    FresnelRT out;
+    for (int i = 0; i < kNumWavelengths; ++i) {
+      const float R = float(0.5 * (f.R_s[i] + f.R_p[i])), T = float(0.5 * (f.T_s[i] + f.T_p[i]));
+      out.R[i] = std::clamp(R, 0.0f, 1.0f);
+      out.T[i] = std::clamp(T, 0.0f, 1.0f - out.R[i]);
     }
     return out;
   }
@@ -73,6 +87,7 @@ class ThinFilmTerm final : public FresnelTerm {
   float thickness_nm_;
   std::shared_ptr<const Texture> thickness_;  // null: the constant thickness_nm_
   float constant_ext_ = 1.0f, constant_film_ = 1.0f;
+  bool film_k_zero_ = false;
 };
 
 std::string format_number(double v) {
