@@ -80,7 +80,7 @@ void precision() {
   // N² − n₀² sin²θ₀ ≈ 0, so the rounding of that difference (ε) shows as √ε in the result, in any
   // algorithm (the same holds for tmm, see tools/tmm_reference.py).
   Errors float_thin, float_thick, double_thin, double_thick, float_critical, double_critical,
-      matrix_ld;
+      lanes_thin, lanes_thick, lanes_critical, matrix_ld;
   int nonfinite = 0;
   for (const Case& c : cases) {
     const std::complex<LD> film(c.film), sub(c.substrate);
@@ -94,10 +94,25 @@ void precision() {
     const auto f = airy_film(float(c.cos_theta), float(c.eta_ambient),
                              std::complex<float>(c.film), float(c.thickness_nm),
                              std::complex<float>(c.substrate), float(c.wavelength_nm));
+    // The four-lane path with this case in every lane.
+    AiryFilmLanesInput in;
+    for (int i = 0; i < kAiryLanes; ++i) {
+      in.cos_theta_i[i] = c.cos_theta;
+      in.eta_ambient[i] = c.eta_ambient;
+      in.film_n[i] = c.film.real();
+      in.film_k[i] = c.film.imag();
+      in.thickness_nm[i] = c.thickness_nm;
+      in.substrate_n[i] = c.substrate.real();
+      in.substrate_k[i] = c.substrate.imag();
+      in.wavelength_nm[i] = c.wavelength_nm;
+    }
+    const PolarizedRTLanes lanes = airy_film_lanes(in);
+    const PolarizedRT<double> l{lanes.R_s[0], lanes.R_p[0], lanes.T_s[0], lanes.T_p[0]};
     for (double v : {double(f.R_s), double(f.R_p), double(f.T_s), double(f.T_p), d.R_s, d.R_p,
-                     d.T_s, d.T_p})
+                     d.T_s, d.T_p, l.R_s, l.R_p, l.T_s, l.T_p})
       nonfinite += !std::isfinite(v);
     const bool thick = c.thickness_nm > 1500;
+    (c.critical ? lanes_critical : thick ? lanes_thick : lanes_thin).add(worst(l, ref));
     (c.critical ? float_critical : thick ? float_thick : float_thin).add(worst(f, ref));
     (c.critical ? double_critical : thick ? double_thick : double_thin).add(worst(d, ref));
     matrix_ld.add(worst(ref_matrix, ref));
@@ -116,6 +131,9 @@ void precision() {
   row("double, d <= 1500 nm", double_thin);
   row("double, d = 5 and 20 um", double_thick);
   row("double, at the critical angles", double_critical);
+  row("airy_film_lanes, d <= 1500 nm", lanes_thin);
+  row("airy_film_lanes, d = 5 and 20 um", lanes_thick);
+  row("airy_film_lanes, at the critical angles", lanes_critical);
   row("long double matrix vs long double Airy", matrix_ld);
   std::printf("non-finite results: %d\n\n", nonfinite);
 }
@@ -222,6 +240,38 @@ void cost_round(int n, const std::vector<float>& cosines, const std::vector<floa
     double sum = 0;
     for (int w = 0; w < 4; ++w) sum += film(thickness[i], lambda[i] + 117.5 * w).R();
     return float(sum);
+  });
+  // The renderer's path since the SIMD work: all four hero wavelengths (here each with its own
+  // film index, as for a dispersive film) in one call.
+  time_it("airy_film_lanes: 4 wavelengths (any film)", n, [&](int i) {
+    AiryFilmLanesInput in;
+    for (int w = 0; w < 4; ++w) {
+      in.cos_theta_i[w] = cosines[i];
+      in.eta_ambient[w] = 1.0;
+      in.film_n[w] = film_n[i] + 0.01 * w;
+      in.film_k[w] = 0.0;
+      in.thickness_nm[w] = thickness[i];
+      in.substrate_n[w] = 1.5;
+      in.substrate_k[w] = 0.0;
+      in.wavelength_nm[w] = lambda[i] + 117.5 * w;
+    }
+    const PolarizedRTLanes f = airy_film_lanes(in);
+    return float(f.R_s[0] + f.R_p[1] + f.R_s[2] + f.R_p[3]);
+  });
+  time_it("airy_film_lanes: 4 wavelengths, absorbing film", n, [&](int i) {
+    AiryFilmLanesInput in;
+    for (int w = 0; w < 4; ++w) {
+      in.cos_theta_i[w] = cosines[i];
+      in.eta_ambient[w] = 1.0;
+      in.film_n[w] = film_n[i];
+      in.film_k[w] = 0.05;
+      in.thickness_nm[w] = thickness[i];
+      in.substrate_n[w] = 1.5;
+      in.substrate_k[w] = 0.0;
+      in.wavelength_nm[w] = lambda[i] + 117.5 * w;
+    }
+    const PolarizedRTLanes f = airy_film_lanes(in);
+    return float(f.R_s[0] + f.R_p[1] + f.R_s[2] + f.R_p[3]);
   });
   time_it("4 x airy_film float (dispersive film)", n, [&](int i) {
     float sum = 0;

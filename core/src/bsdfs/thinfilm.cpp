@@ -39,26 +39,32 @@ class ThinFilmTerm final : public FresnelTerm {
                  const SampledWavelengths& w, const SurfaceInteraction& si) const override {
     // The texture's bounds were checked against [0, 20000] nm when the scene was built; the
     // clamp only keeps a NaN from a broken texture out of the optics.
-    const float d = thickness_ ? std::clamp(thickness_->eval_float(si), 0.0f, kMaxThicknessNm) : thickness_nm_;
+    const double d = thickness_ ? std::clamp(thickness_->eval_float(si), 0.0f, kMaxThicknessNm) : thickness_nm_;
     const SampledSpectrum k_film = film_k_zero_ ? SampledSpectrum(0.0f) : film_k_->sample(w);
+    SampledSpectrum n_ext(constant_ext_), n_film(constant_film_);
+    if (ext_->dispersive())
+      for (int i = 0; i < kNumWavelengths; ++i) n_ext[i] = float(ext_->eta(w.lambda_nm(i)));
+    if (film_->dispersive())
+      for (int i = 0; i < kNumWavelengths; ++i) n_film[i] = float(film_->eta(w.lambda_nm(i)));
+    // Seen from inside a dielectric substrate the stack reverses: substrate | film | exterior.
     const bool from_substrate = cos_theta_i < 0;
-    const double cos_i = std::fabs(double(cos_theta_i));
+    const SampledSpectrum& n_ambient = from_substrate ? n_substrate : n_ext;
+    const SampledSpectrum& n_far = from_substrate ? n_ext : n_substrate;
+    const SampledSpectrum k_far = from_substrate ? SampledSpectrum(0.0f) : k_substrate;
     // All four hero wavelengths in one four-lane evaluation (airy_film_lanes, in double:
-    // thin_film.h gives the precision and cost).
+    // thin_film.h gives the precision and cost). Each array is filled by one loop, which the
+    // compiler turns into one conversion and one store, so that the four-wide loads of
+    // airy_film_lanes read them straight from the store buffer.
+    const double cos_i = std::fabs(double(cos_theta_i));
     AiryFilmLanesInput in;
-    for (int i = 0; i < kNumWavelengths; ++i) {
-      const float lambda = w.lambda_nm(i);
-      const double n_ext = ext_->dispersive() ? ext_->eta(lambda) : double(constant_ext_);
-      in.cos_theta_i[i] = cos_i;
-      in.film_n[i] = film_->dispersive() ? film_->eta(lambda) : double(constant_film_);
-      in.film_k[i] = k_film[i];
-      in.thickness_nm[i] = d;
-      in.wavelength_nm[i] = lambda;
-      // Seen from inside a dielectric substrate the stack reverses: substrate | film | exterior.
-      in.eta_ambient[i] = from_substrate ? double(n_substrate[i]) : n_ext;
-      in.substrate_n[i] = from_substrate ? n_ext : double(n_substrate[i]);
-      in.substrate_k[i] = from_substrate ? 0.0 : double(k_substrate[i]);
-    }
+    for (int i = 0; i < kNumWavelengths; ++i) in.cos_theta_i[i] = cos_i;
+    for (int i = 0; i < kNumWavelengths; ++i) in.eta_ambient[i] = n_ambient[i];
+    for (int i = 0; i < kNumWavelengths; ++i) in.film_n[i] = n_film[i];
+    for (int i = 0; i < kNumWavelengths; ++i) in.film_k[i] = k_film[i];
+    for (int i = 0; i < kNumWavelengths; ++i) in.thickness_nm[i] = d;
+    for (int i = 0; i < kNumWavelengths; ++i) in.substrate_n[i] = n_far[i];
+    for (int i = 0; i < kNumWavelengths; ++i) in.substrate_k[i] = k_far[i];
+    for (int i = 0; i < kNumWavelengths; ++i) in.wavelength_nm[i] = w.lambda_nm(i);
     const PolarizedRTLanes f = airy_film_lanes(in);
     FresnelRT out;
     for (int i = 0; i < kNumWavelengths; ++i) {
