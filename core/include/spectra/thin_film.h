@@ -42,29 +42,33 @@
 //   |-----------------|------------------------------|--------------------|-----------------------|
 //   | float           | 1.3e-6 / 1.8e-5              | 1.4e-4             | 1.5e-4                |
 //   | double          | 1.6e-15 / 2.1e-13            | 2.4e-13            | 1.5e-7 (√ε, any code) |
+//   | airy_film_lanes | 1.5e-15 / 3.1e-14            | 2.4e-13            | 1.5e-7 (√ε, any code) |
 //
-//   | cost, ns of CPU time per call | float | double |  (plain fresnel_dielectric: 6.9 ns)
-//   |-------------------------------|-------|--------|
-//   | airy_film                     |  256  |  128   |
-//   | AiryFilm: prepare + 4 λ       |  381  |  286   |
+//   | cost, ns of CPU time per call          | float | double |  (plain fresnel_dielectric: 6.9 ns)
+//   |----------------------------------------|-------|--------|
+//   | airy_film (1 wavelength)               |  256  |  130   |
+//   | AiryFilm: prepare + 4 λ                |  380  |  291   |
+//   | airy_film_lanes, 4 λ, lossless film    |       |   84   |
+//   | airy_film_lanes, 4 λ, absorbing film   |       |  161   |
 //
 // Double costs less than float here (the float path needs double for its divisions and square
-// roots anyway, to keep their range), and is ~1e8 times more accurate, so the renderer
-// uses the double overloads (AiryFilm<double> for a non-dispersive film, airy_film() per
-// wavelength for a dispersive one) and converts R and T to float. The float overloads exist for
-// this measurement and for callers that need no better than 1e-4. At a critical angle R and T
+// roots anyway, to keep their range), and is ~1e8 times more accurate. The renderer uses
+// airy_film_lanes (below): the four hero wavelengths in the four lanes of one evaluation in
+// double, dispersive or not, converted to float at the end. The float overloads exist for the
+// measurement and for callers that need no better than 1e-4. At a critical angle R and T
 // depend on √(N² − n₀² sin²θ₀) of a difference that is 0 up to rounding, so any evaluation from
 // rounded inputs differs by ~√ε there.
 //
-// Usage (in double, as the renderer does). One call per wavelength:
+// Usage. One call per wavelength:
 //   const PolarizedRT<double> f = airy_film(cos_theta_i, 1.0, {1.33, 0.0}, thickness_nm,
 //                                           {1.5, 0.0}, wavelength_nm);
 //   float R = float(f.R()), T = float(f.T());
-// or, when the indices are the same at all the path's hero wavelengths (a non-dispersive film),
-// prepare the angle- and index-dependent part once and evaluate each wavelength for only the
-// phase (AiryFilm, below; 4 wavelengths cost ~2.2 single calls):
+// or the angle- and index-dependent part once and each wavelength for only the phase:
 //   const AiryFilm<double> film(cos_theta_i, 1.0, {1.33, 0.0}, {1.5, 0.0});
 //   for (int i = 0; i < 4; ++i) R[i] = float(film(thickness_nm, lambda[i]).R());
+// or, fastest, all four at once (each lane may have its own indices, angle and thickness):
+//   AiryFilmLanesInput in;  // fill in.cos_theta_i[i], in.film_n[i], … for i = 0…3
+//   const PolarizedRTLanes f = airy_film_lanes(in);  // f.R_s[i], f.R_p[i], f.T_s[i], f.T_p[i]
 #include <complex>
 
 #include "spectra/complex_fresnel.h"

@@ -35,7 +35,8 @@
 // | (child)     | bsdf                  | none     | the base: dielectric or conductor                |
 //
 // Cost: a scene without a thinfilm never runs film optics (the bases hold a null term). A film
-// costs one airy_film per hero wavelength per sample (the bench compares it with a dielectric).
+// costs one airy_film_lanes per sample, all four hero wavelengths at once (thin_film.h;
+// bench/thinfilm_bench.cpp compares it with a dielectric).
 //
 //   <bsdf type="thinfilm"><boolean name="thin_walled" value="true"/>
 //     <float name="thickness" value="500"/><float name="film_ior" value="1.33"/></bsdf>
