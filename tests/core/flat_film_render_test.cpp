@@ -37,6 +37,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -50,30 +51,45 @@ namespace spectra {
 namespace {
 
 constexpr int kSide = 16;   // pixels per image side
-constexpr int kSpp = 128;   // camera samples per pixel
+// Camera samples per pixel: 128, or SPECTRA_FLAT_FILM_SPP for a long run that shows how far the
+// noise falls (README: the figures at 8192).
+int spp() {
+  static const int n = [] {
+    const char* v = std::getenv("SPECTRA_FLAT_FILM_SPP");
+    const int parsed = v ? std::atoi(v) : 0;
+    return parsed > 0 ? parsed : 128;
+  }();
+  return n;
+}
 constexpr int kFilms = 151;  // 0..1500 nm in 10 nm steps
 
 enum class Base { Air, Glass };
 
-const char* name(Base b) { return b == Base::Air ? "free-standing film in air" : "film on glass 1.5"; }
+const char* name(Base b) {
+  return b == Base::Air ? "free-standing film in air" : "film on glass 1.5";
+}
 
 std::string flat_film_scene(double thickness_nm, Base base, double film_ior) {
+  const std::string base_xml =
+      base == Base::Air ? R"(<boolean name="thin_walled" value="true"/>)"
+                        : R"(<bsdf type="dielectric"><float name="int_ior" value="1.5"/></bsdf>)";
   const std::string film = R"(<bsdf type="thinfilm"><float name="thickness" value=")" +
                            std::to_string(thickness_nm) + R"("/><float name="film_ior" value=")" +
-                           std::to_string(film_ior) + R"("/>)" +
-                           (base == Base::Air ? R"(<boolean name="thin_walled" value="true"/>)"
-                                              : R"(<bsdf type="dielectric"><float name="int_ior" value="1.5"/></bsdf>)") +
-                           "</bsdf>";
+                           std::to_string(film_ior) + R"("/>)" + base_xml + "</bsdf>";
   return R"(<scene version="3.0.0">
     <integrator type="path"><integer name="max_depth" value="4"/></integrator>
-    <sensor type="perspective"><float name="fov" value=")" + std::to_string(tmm_reference::kCameraFovDeg) + R"("/>
-      <transform name="to_world"><lookat origin="0, 0, 10" target="0, 0, 0" up="0, 1, 0"/></transform>
-      <sampler type="sobol"><integer name="sample_count" value=")" + std::to_string(kSpp) + R"("/></sampler>
+    <sensor type="perspective">
+      <float name="fov" value=")" + std::to_string(tmm_reference::kCameraFovDeg) + R"("/>
+      <transform name="to_world">
+        <lookat origin="0, 0, 10" target="0, 0, 0" up="0, 1, 0"/></transform>
+      <sampler type="sobol">
+        <integer name="sample_count" value=")" + std::to_string(spp()) + R"("/></sampler>
       <film type="hdrfilm"><integer name="width" value=")" + std::to_string(kSide) + R"("/>
         <integer name="height" value=")" + std::to_string(kSide) + R"("/><rfilter type="box"/></film></sensor>
     <emitter type="constant"><rgb name="radiance" value="1, 1, 1"/></emitter>
     <shape type="rectangle">)" + film + R"(</shape>
-    <shape type="rectangle"><transform name="to_world"><scale value="10"/><translate z="-1"/></transform>
+    <shape type="rectangle">
+      <transform name="to_world"><scale value="10"/><translate z="-1"/></transform>
       <bsdf type="diffuse"><float name="reflectance" value="0"/></bsdf></shape>
   </scene>)";
 }
@@ -102,7 +118,8 @@ ImageColour image_colour(const RenderResult& r) {
     for (int i = 0; i < 3; ++i) c.mean[i] += p[i] / n;
   for (const Xyz& p : px)
     for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) c.cov[i][j] += (p[i] - c.mean[i]) * (p[j] - c.mean[j]) / ((n - 1) * n);
+      for (int j = 0; j < 3; ++j)
+        c.cov[i][j] += (p[i] - c.mean[i]) * (p[j] - c.mean[j]) / ((n - 1) * n);
   c.invalid_samples = r.stats.invalid_samples;
   return c;
 }
@@ -118,14 +135,17 @@ test::Lab lab(const Xyz& c) {
   return test::xyz_to_lab(c[0], c[1], c[2], w[0], w[1], w[2]);
 }
 
-double delta_e(const Xyz& a, const double* b) { return test::ciede2000(lab(a), lab({b[0], b[1], b[2]})); }
+Xyz xyz(const double* v) { return {v[0], v[1], v[2]}; }
+
+double delta_e(const Xyz& a, const double* b) { return test::ciede2000(lab(a), lab(xyz(b))); }
 
 // (m − ref)ᵀ Σ⁻¹ (m − ref) for an unbiased mean is Hotelling's T² = 3(n − 1)/(n − 3) F(3, n − 3)
 // over n pixels; scaled by (n − 3)/(n − 1) it is χ²(3) to within 1/n. Returns −1 when Σ is
 // degenerate (a black film: every pixel exactly 0).
 double mahalanobis2(const ImageColour& c, const double* ref) {
   const auto& a = c.cov;
-  const double det = a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
+  const double det = a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) -
+                     a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
                      a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
   const double scale = a[0][0] * a[1][1] * a[2][2];
   if (!(scale > 0) || !(det > 1e-9 * scale)) return -1;
@@ -180,35 +200,40 @@ void check_flat_film(Base base) {
     const ImageColour c = render_film(d, base, 1.33, seed);
     invalid += c.invalid_samples;
     dE.push_back(delta_e(c.mean, ref[i].normal));
-    dE_corner.push_back(test::ciede2000(lab({ref[i].normal[0], ref[i].normal[1], ref[i].normal[2]}),
-                                        lab({ref[i].corner[0], ref[i].corner[1], ref[i].corner[2]})));
+    dE_corner.push_back(test::ciede2000(lab(xyz(ref[i].normal)), lab(xyz(ref[i].corner))));
     const double d2 = mahalanobis2(c, ref[i].normal);
     fit.add(d2);
     naive.add(mahalanobis2(c, ref[i].naive));
     if (d2 >= 0)
       for (int k = 0; k < 3; ++k)
-        rel_sd.push_back(std::sqrt(c.cov[k][k] * kSide * kSide * kSpp) / ref[i].normal[k]);
-    // The seed-to-seed spread of the image's colour, on every 5th film: ΔE between two seeds.
-    if (i % 5 == 0) spread.push_back(test::ciede2000(lab(c.mean), lab(render_film(d, base, 1.33, seed + 500).mean)));
-    if (i % 10 == 0)
-      std::printf("  %s %5.0f nm: Lab (%.2f, %.2f, %.2f) vs tmm (%.2f, %.2f, %.2f), CIEDE2000 %.3f\n", name(base), d,
-                  lab(c.mean).L, lab(c.mean).a, lab(c.mean).b, lab({ref[i].normal[0], ref[i].normal[1], ref[i].normal[2]}).L,
-                  lab({ref[i].normal[0], ref[i].normal[1], ref[i].normal[2]}).a,
-                  lab({ref[i].normal[0], ref[i].normal[1], ref[i].normal[2]}).b, dE.back());
+        rel_sd.push_back(std::sqrt(c.cov[k][k] * kSide * kSide * spp()) / ref[i].normal[k]);
+    // The seed-to-seed spread of the image's colour, on every 5th film (every 25th in a long run):
+    // ΔE between two seeds.
+    if (i % (spp() > 128 ? 25 : 5) == 0)
+      spread.push_back(
+          test::ciede2000(lab(c.mean), lab(render_film(d, base, 1.33, seed + 500).mean)));
+    if (i % 10 == 0) {
+      const test::Lab got = lab(c.mean), want = lab(xyz(ref[i].normal));
+      std::printf("  %s %5.0f nm: Lab (%.2f, %.2f, %.2f) vs tmm (%.2f, %.2f, %.2f), CIEDE2000 %.3f\n",
+                  name(base), d, got.L, got.a, got.b, want.L, want.a, want.b, dE.back());
+    }
   }
-  std::printf("%s, 0-1500 nm in 10 nm steps (%d renders of %dx%d px x %d spp): CIEDE2000 to tmm median %.3f, max %.3f "
-              "(at %.0f nm)\n",
-              name(base), kFilms, kSide, kSide, kSpp, median(dE), *std::max_element(dE.begin(), dE.end()),
-              10.0 * double(std::max_element(dE.begin(), dE.end()) - dE.begin()));
-  std::printf("  seed-to-seed CIEDE2000 (two seeds, every 5th film): median %.3f, max %.3f; one camera sample's "
-              "X, Y, Z scatter by %.0f%% (median of the relative standard deviations)\n",
-              median(spread), *std::max_element(spread.begin(), spread.end()), 100 * median(rel_sd));
-  std::printf("  against tmm: chi2 %.1f for %d dof (p = %.3g), smallest single-film p %.3g; the corner ray's %.3f deg "
-              "moves the exact colour by at most CIEDE2000 %.2g\n",
+  const auto worst = std::max_element(dE.begin(), dE.end());
+  std::printf("%s, 0-1500 nm in 10 nm steps (%d renders of %dx%d px x %d spp): CIEDE2000 to tmm "
+              "median %.3f, max %.3f (at %.0f nm)\n",
+              name(base), kFilms, kSide, kSide, spp(), median(dE), *worst,
+              10.0 * double(worst - dE.begin()));
+  std::printf("  seed-to-seed CIEDE2000 (two seeds, %zu films): median %.3f, max %.3f; one camera "
+              "sample's X, Y, Z scatter by %.0f%% (median of the relative standard deviations)\n",
+              spread.size(), median(spread), *std::max_element(spread.begin(), spread.end()),
+              100 * median(rel_sd));
+  std::printf("  against tmm: chi2 %.1f for %d dof (p = %.3g), smallest single-film p %.3g; the "
+              "corner ray's %.3f deg moves the exact colour by at most CIEDE2000 %.2g\n",
               fit.statistic, fit.dof, fit.p(), fit.worst_single_p, tmm_reference::kCornerAngleDeg,
               *std::max_element(dE_corner.begin(), dE_corner.end()));
-  std::printf("  control, the naive two-beam formula as the reference: chi2 %.3g for %d dof (p = %.3g)\n", naive.statistic,
-              naive.dof, naive.p());
+  std::printf("  control, the naive two-beam formula as the reference: chi2 %.3g for %d dof "
+              "(p = %.3g)\n",
+              naive.statistic, naive.dof, naive.p());
   EXPECT_EQ(invalid, 0);
   // Unbiased within the noise: the whole sequence (p > 1e-3 per configuration) and every film
   // (Šidák-corrected for the 2 × 151 films of the suite).
@@ -219,11 +244,13 @@ void check_flat_film(Base base) {
   EXPECT_LT(*std::max_element(dE_corner.begin(), dE_corner.end()), 0.05);
 }
 
-TEST(FlatFilmRender, FreeStandingFilmInAirMatchesTmmUnderAWhiteSky) { check_flat_film(Base::Air); }
+TEST(FlatFilmRender, FreeStandingFilmInAirMatchesTmmUnderAWhiteSky) {
+  check_flat_film(Base::Air);
+}
 
 TEST(FlatFilmRender, FilmOnGlassMatchesTmmUnderAWhiteSky) { check_flat_film(Base::Glass); }
 
-// A 1.36 film (2% off in index) must be rejected by the same statistic: the test can fail.
+// A 1.36 film (2.3% off in index) must be rejected by the same statistic: the test can fail.
 TEST(FlatFilmRender, AFilmIndexOf1_36IsRejected) {
   for (Base base : {Base::Air, Base::Glass}) {
     const auto* ref = references(base);
@@ -234,8 +261,8 @@ TEST(FlatFilmRender, AFilmIndexOf1_36IsRejected) {
       wrong.add(mahalanobis2(c, ref[i].normal));
       worst = std::max(worst, delta_e(c.mean, ref[i].normal));
     }
-    std::printf("control, film_ior 1.36 against the 1.33 reference (%s, every 10th film): chi2 %.3g for %d dof "
-                "(p = %.3g), CIEDE2000 up to %.2f\n",
+    std::printf("control, film_ior 1.36 against the 1.33 reference (%s, every 10th film): chi2 "
+                "%.3g for %d dof (p = %.3g), CIEDE2000 up to %.2f\n",
                 name(base), wrong.statistic, wrong.dof, wrong.p(), worst);
     EXPECT_LT(wrong.p(), 1e-12) << name(base);
   }
@@ -255,9 +282,10 @@ TEST(FlatFilmRender, TheSkyIsTheReferenceWhite) {
   </scene>)";
   const ImageColour c = image_colour(test::render_xml(xml));
   const double dE = delta_e(c.mean, tmm_reference::kSkyWhite);
-  std::printf("the sky: XYZ (%.5f, %.5f, %.5f) vs the tool's white (%.5f, %.5f, %.5f), CIEDE2000 %.4f\n", c.mean[0],
-              c.mean[1], c.mean[2], tmm_reference::kSkyWhite[0], tmm_reference::kSkyWhite[1],
-              tmm_reference::kSkyWhite[2], dE);
+  const double* w = tmm_reference::kSkyWhite;
+  std::printf("the sky: XYZ (%.5f, %.5f, %.5f) vs the tool's white (%.5f, %.5f, %.5f), "
+              "CIEDE2000 %.4f\n",
+              c.mean[0], c.mean[1], c.mean[2], w[0], w[1], w[2], dE);
   EXPECT_LT(dE, 0.1);
   EXPECT_NEAR(c.mean[1], 1.0, 0.005);
 }
