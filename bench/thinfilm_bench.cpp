@@ -203,7 +203,7 @@ int main(int argc, char** argv) {
     if (name == "conductor Au (bare)") base_conductor = ns;
     const double base = name.find("Au") != std::string::npos ? base_conductor : base_dielectric;
     std::printf("  %-38s %8.1f ns/sample  %5.2fx its bare base\n", name.c_str(), ns, ns / base);
-    if (csv) std::fprintf(csv, "ns_per_sample,%s,%.2f,%.3f,\n", name.c_str(), ns, ns / base);
+    if (csv) std::fprintf(csv, "ns_per_sample,\"%s\",%.2f,%.3f,\n", name.c_str(), ns, ns / base);
   }
 
   // ---- 2. cost of the Fresnel term alone ------------------------------------------------------
@@ -313,7 +313,7 @@ int main(int argc, char** argv) {
     for (const Eval& e : evals) {
       const double ns = median(e.ns);
       std::printf("  %-58s %7.1f ns  %5.2fx fresnel_dielectric\n", e.name.c_str(), ns, ns / base);
-      if (csv) std::fprintf(csv, "ns_per_fresnel,%s,%.2f,%.3f,\n", e.name.c_str(), ns, ns / base);
+      if (csv) std::fprintf(csv, "ns_per_fresnel,\"%s\",%.2f,%.3f,\n", e.name.c_str(), ns, ns / base);
     }
   }
   if (a.skip_render) return 0;
