@@ -6,7 +6,9 @@
 //                  f_s(ωi→ωo)/η_o² = f_s(ωo→ωi)/η_i², for our radiance-mode BSDF with n_i the
 //                  absolute index on the side of wi and n_o that of wo)
 // on random direction pairs over the whole sphere, for each plugin that has a non-delta lobe
-// (diffuse, twosided, roughconductor, roughdielectric and roughplastic with GGX and Beckmann, morpho), and check that the delta ones
+// (diffuse, twosided, roughconductor, roughdielectric and roughplastic with GGX and Beckmann,
+// the rough conductor and dielectric also under a thinfilm or multilayer, morpho), and check that
+// the delta ones
 // (conductor, dielectric, thinfilm) evaluate to 0 everywhere. A control shows that the refraction
 // relation is not plain symmetry.
 #include <gtest/gtest.h>
@@ -21,6 +23,7 @@
 #include "spectra/bsdfs/diffuse.h"
 #include "spectra/bsdfs/dielectric.h"
 #include "spectra/bsdfs/morpho.h"
+#include "spectra/bsdfs/multilayer.h"
 #include "spectra/bsdfs/roughconductor.h"
 #include "spectra/bsdfs/roughdielectric.h"
 #include "spectra/bsdfs/roughplastic.h"
@@ -172,6 +175,39 @@ TEST(Reciprocity, DispersiveRoughDielectricAtTheHeroWavelength) {
     const double n = sf11->eta(SampledWavelengths::sample(u).lambda_nm(0));
     const Counts c = check_reciprocity(*b, {1.0, n}, u);
     EXPECT_GT(c.transmission, 500);
+  }
+}
+
+TEST(Reciprocity, CoatedRoughBases) {
+  // A film or stack over a rough base: R(wi·h) = R(wo·h) in reflection, and the stack's power
+  // transmittance is the same from both sides at Snell-related angles (Stokes relations, for
+  // absorbing layers too), so the index-squared relation must hold as for the bare base.
+  struct Case {
+    const char* xml;
+    Sides sides;
+  };
+  const Case cases[] = {
+      {R"(<bsdf type="thinfilm"><float name="thickness" value="230"/><float name="film_ior" value="2.6"/>
+          <bsdf type="roughconductor"><string name="material" value="Au"/><string name="distribution" value="ggx"/>
+          <float name="alpha" value="0.25"/></bsdf></bsdf>)",
+       {}},
+      {R"(<bsdf type="thinfilm"><float name="thickness" value="40"/><float name="film_ior" value="2.0"/><float name="film_k" value="0.5"/>
+          <bsdf type="roughdielectric"><float name="int_ior" value="1.5"/><string name="distribution" value="ggx"/>
+          <float name="alpha" value="0.3"/></bsdf></bsdf>)",
+       {1.0, 1.5}},
+      {R"(<bsdf type="multilayer"><float name="ext_ior" value="1.33"/><integer name="repeat" value="2"/>
+          <bsdf type="layer"><float name="ior" value="2.35"/><float name="thickness" value="58"/></bsdf>
+          <bsdf type="layer"><float name="ior" value="1.46"/><float name="thickness" value="94"/><float name="k" value="0.02"/></bsdf>
+          <bsdf type="roughdielectric"><float name="int_ior" value="1.5"/><string name="distribution" value="beckmann"/>
+          <float name="alpha_u" value="0.1"/><float name="alpha_v" value="0.5"/></bsdf></bsdf>)",
+       {1.33, 1.5}},
+  };
+  for (const Case& k : cases) {
+    const SceneNode& node = node_of(k.xml);
+    const auto b = node.type == "thinfilm" ? build_thinfilm_bsdf(node) : build_multilayer_bsdf(node);
+    const Counts c = check_reciprocity(*b, k.sides);
+    EXPECT_GT(c.reflection, 500) << k.xml;
+    if (k.sides.n_int != k.sides.n_ext) EXPECT_GT(c.transmission, 200) << k.xml;
   }
 }
 

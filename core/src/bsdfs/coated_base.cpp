@@ -5,6 +5,8 @@
 
 #include "spectra/bsdfs/conductor.h"
 #include "spectra/bsdfs/dielectric.h"
+#include "spectra/bsdfs/roughconductor.h"
+#include "spectra/bsdfs/roughdielectric.h"
 #include "spectra/scene_error.h"
 
 namespace spectra {
@@ -89,6 +91,8 @@ std::unique_ptr<Bsdf> build_coated_base(const SceneNode& node, const std::vector
   try {
     if (base.type == "dielectric") return build_dielectric_bsdf(base, std::move(term));
     if (base.type == "conductor") return build_conductor_bsdf(base, std::move(term));
+    if (base.type == "roughdielectric") return build_roughdielectric_bsdf(base, std::move(term));
+    if (base.type == "roughconductor") return build_roughconductor_bsdf(base, std::move(term));
   } catch (const SceneError&) {
     throw;
   } catch (const std::invalid_argument& e) {

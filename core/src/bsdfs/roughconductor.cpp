@@ -7,6 +7,7 @@
 #include "bsdfs/conductor_parameter.h"
 #include "bsdfs/microfacet_parameter.h"
 #include "spectra/fresnel.h"
+#include "spectra/scene_error.h"
 #include "spectra/spectrum_property.h"
 
 namespace spectra {
@@ -18,12 +19,12 @@ Vec3 reflect(Vec3 wi, Vec3 m) { return m * (2.0f * dot(wi, m)) - wi; }
 class RoughConductorBsdf final : public Bsdf {
  public:
   RoughConductorBsdf(const MicrofacetDistribution& d, std::shared_ptr<Spectrum> eta, std::shared_ptr<Spectrum> k,
-                     std::shared_ptr<Spectrum> r)
-      : distr_(d), eta_(std::move(eta)), k_(std::move(k)), reflectance_(std::move(r)) {}
+                     std::shared_ptr<Spectrum> r, std::shared_ptr<const FresnelTerm> coating)
+      : distr_(d), eta_(std::move(eta)), k_(std::move(k)), reflectance_(std::move(r)), coating_(std::move(coating)) {}
   unsigned flags() const override { return kBsdfGlossyReflection; }
 
-  SampledSpectrum eval(const SurfaceInteraction&, Vec3 wi, Vec3 wo, SampledWavelengths& w) const override {
-    return eval_with(wi, wo, Spectra(*this, w));
+  SampledSpectrum eval(const SurfaceInteraction& si, Vec3 wi, Vec3 wo, SampledWavelengths& w) const override {
+    return eval_with(wi, wo, Spectra(*this, si, w));
   }
   float pdf(const SurfaceInteraction&, Vec3 wi, Vec3 wo) const override {
     if (!(wi.z > 0) || !(wo.z > 0)) return 0.0f;
@@ -32,14 +33,14 @@ class RoughConductorBsdf final : public Bsdf {
     if (!(wo_h > 0)) return 0.0f;
     return distr_.pdf(wi, h) / (4.0f * wo_h);
   }
-  std::optional<BsdfSample> sample(const SurfaceInteraction&, Vec3 wi, float, Vec2 u2,
+  std::optional<BsdfSample> sample(const SurfaceInteraction& si, Vec3 wi, float, Vec2 u2,
                                    SampledWavelengths& w) const override {
-    return sample_with(wi, u2, Spectra(*this, w));
+    return sample_with(wi, u2, Spectra(*this, si, w));
   }
   // The n, k and reflectance spectra are looked up once for the light sample and the continuation.
   BsdfVertex eval_and_sample(const SurfaceInteraction& si, Vec3 wi, const Vec3* wo_light, float, Vec2 u2,
                              SampledWavelengths& w) const override {
-    const Spectra s(*this, w);
+    const Spectra s(*this, si, w);
     BsdfVertex v;
     if (wo_light) {
       v.f_light = eval_with(wi, *wo_light, s);
@@ -52,26 +53,38 @@ class RoughConductorBsdf final : public Bsdf {
   std::string to_string() const override {
     std::string s = "roughconductor(" + distr_.to_string() + ", ";
     s += eta_ ? "eta=" + eta_->to_string() + ", k=" + k_->to_string() : std::string("mirror");
-    return s + ", specular_reflectance=" + reflectance_->to_string() + ")";
+    return s + ", specular_reflectance=" + reflectance_->to_string() +
+           (coating_ ? ", coating=" + coating_->to_string() : std::string()) + ")";
   }
 
  private:
   struct Spectra {
-    Spectra(const RoughConductorBsdf& b, const SampledWavelengths& w) : reflectance(b.reflectance_->sample(w)) {
+    Spectra(const RoughConductorBsdf& b, const SurfaceInteraction& si, const SampledWavelengths& w)
+        : reflectance(b.reflectance_->sample(w)), coating(b.coating_.get()), si(si), w(w) {
       if (b.eta_) {
         mirror = false;
         n = b.eta_->sample(w);
         k = b.k_->sample(w);
+      } else if (coating) {
+        // The ideal mirror under a coating is the substrate n = 0, k = 1 (R = 1 bare), as for
+        // the smooth `conductor`.
+        n = SampledSpectrum(0.0f);
+        k = SampledSpectrum(1.0f);
       }
     }
     SampledSpectrum reflectance, n, k;
     bool mirror = true;
+    const FresnelTerm* coating;  // null: the bare interface
+    const SurfaceInteraction& si;
+    const SampledWavelengths& w;
   };
 
   static Vec3 half_vector(Vec3 wi, Vec3 wo) { return normalize(wi + wo); }
 
-  // F(cos θ between the direction and the microfacet normal) × specular_reflectance.
+  // F(cos θ between the direction and the microfacet normal) × specular_reflectance. Under a
+  // coating the term's R at the microfacet's angle replaces F; its T is absorbed by the metal.
   static SampledSpectrum fresnel(float cos_theta_h, const Spectra& s) {
+    if (s.coating) return s.reflectance * s.coating->eval(std::clamp(cos_theta_h, 0.0f, 1.0f), s.n, s.k, s.w, s.si).R;
     if (s.mirror) return s.reflectance;
     SampledSpectrum f = s.reflectance;
     const float c = std::clamp(cos_theta_h, 0.0f, 1.0f);
@@ -113,13 +126,15 @@ class RoughConductorBsdf final : public Bsdf {
   MicrofacetDistribution distr_;
   std::shared_ptr<Spectrum> eta_, k_;  // both null for the ideal mirror
   std::shared_ptr<Spectrum> reflectance_;
+  std::shared_ptr<const FresnelTerm> coating_;  // null: the bare interface
 };
 
 }  // namespace
 
 std::unique_ptr<Bsdf> make_roughconductor_bsdf(const MicrofacetDistribution& distribution, std::shared_ptr<Spectrum> eta,
                                                std::shared_ptr<Spectrum> k,
-                                               std::shared_ptr<Spectrum> specular_reflectance) {
+                                               std::shared_ptr<Spectrum> specular_reflectance,
+                                               std::shared_ptr<const FresnelTerm> coating) {
   if (!specular_reflectance) specular_reflectance = make_uniform_spectrum(1.0f);
   try {
     check_conductor_index({eta, k});
@@ -127,14 +142,19 @@ std::unique_ptr<Bsdf> make_roughconductor_bsdf(const MicrofacetDistribution& dis
     throw std::invalid_argument(std::string("roughconductor: ") + e.what());
   }
   return std::make_unique<RoughConductorBsdf>(distribution, std::move(eta), std::move(k),
-                                              std::move(specular_reflectance));
+                                              std::move(specular_reflectance), std::move(coating));
 }
 
-std::unique_ptr<Bsdf> build_roughconductor_bsdf(const SceneNode& node) {
+std::unique_ptr<Bsdf> build_roughconductor_bsdf(const SceneNode& node, std::shared_ptr<const FresnelTerm> coating) {
+  // A conductor takes no ext_ior of its own (as Mitsuba 3), so a bare one reports it as unused
+  // (find() would mark it used: only look under a coating, and say where the index belongs).
+  if (const Property* p = coating ? node.find("ext_ior") : nullptr)
+    throw SceneError(p->loc, node.describe() + ": parameter 'ext_ior': a coated base takes its exterior "
+                                               "index from the coating; set ext_ior on the coating");
   ConductorIndex index = conductor_index_parameter(node);
   const MicrofacetDistribution distribution = microfacet_parameter(node);
   return make_roughconductor_bsdf(distribution, std::move(index.eta), std::move(index.k),
-                                  reflectance_property(node, "specular_reflectance", 1.0f));
+                                  reflectance_property(node, "specular_reflectance", 1.0f), std::move(coating));
 }
 
 }  // namespace spectra

@@ -7,6 +7,7 @@
 #include "bsdfs/ior_parameter.h"
 #include "bsdfs/microfacet_parameter.h"
 #include "spectra/fresnel.h"
+#include "spectra/scene_error.h"
 #include "spectra/spectrum_property.h"
 
 namespace spectra {
@@ -20,9 +21,19 @@ constexpr float kPdfWavelengthNm = 589.3f;
 
 Vec3 reflect(Vec3 wi, Vec3 m) { return m * (2.0f * dot(wi, m)) - wi; }
 
-// f |cos θo| and pdf of one (wi, wo) pair, without the specular factors.
+// f |cos θo| and pdf of one (wi, wo) pair, without the specular factors. geometry() leaves out
+// the microfacet's lobe weight as well: F or 1 − F of the bare interface, R(λ) or T(λ) (and the
+// lobe probability P_r or 1 − P_r) under a coating.
 struct Lobe {
   float f_cos = 0;
+  float pdf = 0;
+  float wi_h = 0;  // cos θ of wi on the half vector (h.z > 0): > 0 from outside, < 0 from inside
+  bool reflect = false;
+};
+
+// A coated pair: f |cos θo| at every hero wavelength and the pdf.
+struct CoatedLobe {
+  SampledSpectrum f_cos;
   float pdf = 0;
   bool reflect = false;
 };
@@ -31,31 +42,51 @@ class RoughDielectricBsdf final : public Bsdf {
  public:
   RoughDielectricBsdf(const MicrofacetDistribution& d, std::shared_ptr<const IorSpectrum> int_ior,
                       std::shared_ptr<const IorSpectrum> ext_ior, std::shared_ptr<Spectrum> r,
-                      std::shared_ptr<Spectrum> t)
+                      std::shared_ptr<Spectrum> t, std::shared_ptr<const FresnelTerm> coating)
       : distr_(d), int_(std::move(int_ior)), ext_(std::move(ext_ior)), reflectance_(std::move(r)),
-        transmittance_(std::move(t)), dispersive_(int_->dispersive() || ext_->dispersive()) {
+        transmittance_(std::move(t)), coating_(std::move(coating)),
+        dispersive_(int_->dispersive() || ext_->dispersive()) {
     // Any wavelength will do for a constant index; 550 nm is inside every validated range.
     constant_eta_ = relative_eta(dispersive_ ? kPdfWavelengthNm : 550.0f);
+    if (!int_->dispersive()) constant_int_ = float(int_->eta(550.0));
+    if (dispersive_) pdf_wavelengths_.terminate_secondary();
   }
   unsigned flags() const override { return kBsdfGlossyReflection | kBsdfGlossyTransmission; }
 
-  SampledSpectrum eval(const SurfaceInteraction&, Vec3 wi, Vec3 wo, SampledWavelengths& w) const override {
-    const Lobe l = evaluate(wi, wo, eta_for(w));
+  SampledSpectrum eval(const SurfaceInteraction& si, Vec3 wi, Vec3 wo, SampledWavelengths& w) const override {
+    const float eta = eta_for(w);
+    if (coating_) {
+      const CoatedLobe l = evaluate_coated(si, wi, wo, eta, w);
+      return with_factors(l.f_cos, l.reflect, w);
+    }
+    const Lobe l = evaluate(wi, wo, eta);
     return with_factors(l.f_cos, l.reflect, w);
   }
-  float pdf(const SurfaceInteraction&, Vec3 wi, Vec3 wo) const override {
+  float pdf(const SurfaceInteraction& si, Vec3 wi, Vec3 wo) const override {
+    if (coating_) return evaluate_coated(si, wi, wo, constant_eta_, pdf_wavelengths_).pdf;
     return evaluate(wi, wo, constant_eta_).pdf;
   }
-  std::optional<BsdfSample> sample(const SurfaceInteraction&, Vec3 wi, float u1, Vec2 u2,
+  std::optional<BsdfSample> sample(const SurfaceInteraction& si, Vec3 wi, float u1, Vec2 u2,
                                    SampledWavelengths& w) const override {
-    return sample_with(wi, u1, u2, eta_for(w), w);
+    const float eta = eta_for(w);
+    if (coating_) return sample_coated(si, wi, u1, u2, eta, w);
+    return sample_with(wi, u1, u2, eta, w);
   }
   // One index (the hero wavelength's when dispersive) for the light sample's f and pdf and for
   // the continuation, so that the MIS weights of the two strategies sum to 1.
-  BsdfVertex eval_and_sample(const SurfaceInteraction&, Vec3 wi, const Vec3* wo_light, float u1, Vec2 u2,
+  BsdfVertex eval_and_sample(const SurfaceInteraction& si, Vec3 wi, const Vec3* wo_light, float u1, Vec2 u2,
                              SampledWavelengths& w) const override {
     const float eta = eta_for(w);
     BsdfVertex v;
+    if (coating_) {
+      if (wo_light) {
+        const CoatedLobe l = evaluate_coated(si, wi, *wo_light, eta, w);
+        v.f_light = with_factors(l.f_cos, l.reflect, w);
+        if (!v.f_light.is_black()) v.pdf_light = l.pdf;
+      }
+      v.sample = sample_coated(si, wi, u1, u2, eta, w);
+      return v;
+    }
     if (wo_light) {
       const Lobe l = evaluate(wi, *wo_light, eta);
       v.f_light = with_factors(l.f_cos, l.reflect, w);
@@ -68,7 +99,8 @@ class RoughDielectricBsdf final : public Bsdf {
   std::string to_string() const override {
     return "roughdielectric(" + distr_.to_string() + ", int_ior=" + int_->to_string() +
            ", ext_ior=" + ext_->to_string() + ", specular_reflectance=" + reflectance_->to_string() +
-           ", specular_transmittance=" + transmittance_->to_string() + ")";
+           ", specular_transmittance=" + transmittance_->to_string() +
+           (coating_ ? ", coating=" + coating_->to_string() : std::string()) + ")";
   }
 
  private:
@@ -89,8 +121,16 @@ class RoughDielectricBsdf final : public Bsdf {
       for (int i = 1; i < kNumWavelengths; ++i) f[i] = 0.0f;
     return f;
   }
+  SampledSpectrum with_factors(const SampledSpectrum& value, bool reflect, const SampledWavelengths& w) const {
+    if (value.is_black()) return {};
+    SampledSpectrum f = (reflect ? reflectance_ : transmittance_)->sample(w) * value;
+    if (dispersive_)
+      for (int i = 1; i < kNumWavelengths; ++i) f[i] = 0.0f;
+    return f;
+  }
 
-  Lobe evaluate(Vec3 wi, Vec3 wo, float eta) const {
+  // The pair's half vector, D, G and Jacobian (Walter 2007 eq. 13-21), per unit lobe weight.
+  Lobe geometry(Vec3 wi, Vec3 wo, float eta) const {
     Lobe l;
     const float cos_i = wi.z, cos_o = wo.z;
     if (!(cos_i * cos_o != 0)) return l;  // grazing or NaN
@@ -107,18 +147,57 @@ class RoughDielectricBsdf final : public Bsdf {
     const float D = distr_.D(h);
     const float G = distr_.G(wi, wo, h);
     if (!(D > 0) || !(G > 0)) return l;
-    const float F = std::clamp(fresnel_dielectric(wi_h, eta).R, 0.0f, 1.0f);
     const float pdf_h = distr_.pdf(cos_i > 0 ? wi : -wi, h);
     if (l.reflect) {
-      l.f_cos = F * D * G / (4.0f * std::fabs(cos_i));
-      l.pdf = F * pdf_h / (4.0f * std::fabs(wo_h));
+      l.f_cos = D * G / (4.0f * std::fabs(cos_i));
+      l.pdf = pdf_h / (4.0f * std::fabs(wo_h));
     } else {
       const float denom = wi_h + eta_rel * wo_h;
       const float denom2 = denom * denom;
-      l.f_cos = std::fabs(wi_h * wo_h) * (1.0f - F) * D * G / (std::fabs(cos_i) * denom2);
-      l.pdf = (1.0f - F) * pdf_h * eta_rel * eta_rel * std::fabs(wo_h) / denom2;
+      l.f_cos = std::fabs(wi_h * wo_h) * D * G / (std::fabs(cos_i) * denom2);
+      l.pdf = pdf_h * eta_rel * eta_rel * std::fabs(wo_h) / denom2;
     }
     if (!std::isfinite(l.f_cos) || !std::isfinite(l.pdf)) return {};
+    l.wi_h = wi_h;
+    return l;
+  }
+
+  // The bare interface: the microfacet's Fresnel reflectance F(wi·h) weighs and chooses the lobes.
+  Lobe evaluate(Vec3 wi, Vec3 wo, float eta) const {
+    Lobe l = geometry(wi, wo, eta);
+    if (!(l.f_cos > 0)) return {};
+    const float F = std::clamp(fresnel_dielectric(l.wi_h, eta).R, 0.0f, 1.0f);
+    const float weight = l.reflect ? F : 1.0f - F;
+    l.f_cos *= weight;
+    l.pdf *= weight;
+    return l;
+  }
+
+  // The coating's R(λ), T(λ) at the microfacet's angle cos θ = wi·m on the substrate int_ior. T
+  // is 0 past the critical angle of the bare interface: the term agrees up to round-off, which
+  // must not open a transmission lobe with no direction (as the smooth `dielectric`).
+  FresnelRT coating_rt(const SurfaceInteraction& si, float wi_m, float eta, const SampledWavelengths& w) const {
+    SampledSpectrum n_substrate(constant_int_);
+    if (int_->dispersive())
+      for (int i = 0; i < kNumWavelengths; ++i) n_substrate[i] = float(int_->eta(w.lambda_nm(i)));
+    FresnelRT f = coating_->eval(std::clamp(wi_m, -1.0f, 1.0f), n_substrate, SampledSpectrum(0.0f), w, si);
+    if (fresnel_dielectric(wi_m, eta).cos_theta_t == 0) f.T = SampledSpectrum(0.0f);
+    return f;
+  }
+
+  // Under a coating: R(λ) or T(λ) weighs the lobe, and reflect_probability (fresnel_term.h)
+  // of the path's wavelengths chooses it, as in sample_coated.
+  CoatedLobe evaluate_coated(const SurfaceInteraction& si, Vec3 wi, Vec3 wo, float eta,
+                             const SampledWavelengths& w) const {
+    const Lobe g = geometry(wi, wo, eta);
+    if (!(g.f_cos > 0)) return {};
+    const FresnelRT f = coating_rt(si, g.wi_h, eta, w);
+    const float p_reflect = reflect_probability(f, w);
+    if (p_reflect < 0) return {};
+    CoatedLobe l;
+    l.reflect = g.reflect;
+    l.f_cos = (g.reflect ? f.R : f.T) * g.f_cos;
+    l.pdf = (g.reflect ? p_reflect : 1.0f - p_reflect) * g.pdf;
     return l;
   }
 
@@ -136,10 +215,50 @@ class RoughDielectricBsdf final : public Bsdf {
 
     BsdfSample b;
     const bool is_reflection = u1 < R;
+    if (!scatter(wi, m, wi_m, fr, is_reflection, is_reflection ? R : 1.0f - R, pdf_m, b)) return std::nullopt;
+    const float ratio = weight_ratio(wi, m, wi_m, pdf_m, b.wo);
+    if (!(ratio > 0)) return std::nullopt;
+    b.weight = with_factors(is_reflection ? ratio : ratio / (fr.eta_ti * fr.eta_ti), is_reflection, w);
+    return b;
+  }
+
+  // Under a coating the lobe is chosen with reflect_probability of the term's R(λ), T(λ) at the
+  // microfacet (not with the bare F), and each wavelength carries R(λ)/P_r or T(λ)/(1 − P_r).
+  std::optional<BsdfSample> sample_coated(const SurfaceInteraction& si, Vec3 wi, float u1, Vec2 u2, float eta,
+                                          const SampledWavelengths& w) const {
+    const float cos_i = wi.z;
+    if (!(cos_i != 0)) return std::nullopt;
+    const Vec3 wi_up = cos_i > 0 ? wi : -wi;
+    const Vec3 m = distr_.sample(wi_up, u2);
+    const float pdf_m = distr_.pdf(wi_up, m);
+    const float wi_m = dot(wi, m);
+    if (!(pdf_m > 0) || !(wi_m * cos_i > 0)) return std::nullopt;
+    const DielectricFresnel<float> fr = fresnel_dielectric(wi_m, eta);
+    const FresnelRT f = coating_rt(si, wi_m, eta, w);
+    const float p_reflect = reflect_probability(f, w);
+    if (p_reflect < 0) return std::nullopt;
+
+    BsdfSample b;
+    const bool is_reflection = u1 < p_reflect;
+    const float p_lobe = is_reflection ? p_reflect : 1.0f - p_reflect;
+    if (!scatter(wi, m, wi_m, fr, is_reflection, p_lobe, pdf_m, b)) return std::nullopt;
+    const float ratio = weight_ratio(wi, m, wi_m, pdf_m, b.wo);
+    if (!(ratio > 0)) return std::nullopt;
+    const float scale = is_reflection ? ratio / p_lobe : ratio / (p_lobe * fr.eta_ti * fr.eta_ti);
+    b.weight = with_factors((is_reflection ? f.R : f.T) * scale, is_reflection, w);
+    if (!b.weight.is_finite()) return std::nullopt;
+    return b;
+  }
+
+  // The direction, lobe and pdf of a sample about the microfacet m, chosen with probability
+  // p_lobe; false when the direction leaves on the wrong side.
+  static bool scatter(Vec3 wi, Vec3 m, float wi_m, const DielectricFresnel<float>& fr, bool is_reflection,
+                      float p_lobe, float pdf_m, BsdfSample& b) {
+    const float cos_i = wi.z;
     if (is_reflection) {
       b.wo = reflect(wi, m);
-      if (!(b.wo.z * cos_i > 0)) return std::nullopt;  // reflected to the other side
-      b.pdf = R * pdf_m / (4.0f * std::fabs(wi_m));
+      if (!(b.wo.z * cos_i > 0)) return false;  // reflected to the other side
+      b.pdf = p_lobe * pdf_m / (4.0f * std::fabs(wi_m));
       b.lobe = kBsdfGlossyReflection;
       b.eta = 1.0f;
     } else {
@@ -147,30 +266,38 @@ class RoughDielectricBsdf final : public Bsdf {
       // cos θt of fresnel_dielectric (on the far side of the microfacet).
       const float inv = 1.0f / fr.eta_ti;
       b.wo = normalize(m * (wi_m * inv + fr.cos_theta_t) - wi * inv);
-      if (!(b.wo.z * cos_i < 0)) return std::nullopt;  // refracted back to the side of wi
+      if (!(b.wo.z * cos_i < 0)) return false;  // refracted back to the side of wi
       const float wo_m = dot(b.wo, m);
       const float denom = wi_m + fr.eta_ti * wo_m;
-      b.pdf = (1.0f - R) * pdf_m * fr.eta_ti * fr.eta_ti * std::fabs(wo_m) / (denom * denom);
+      b.pdf = p_lobe * pdf_m * fr.eta_ti * fr.eta_ti * std::fabs(wo_m) / (denom * denom);
       b.lobe = kBsdfGlossyTransmission;
       b.eta = fr.eta_ti;
     }
-    if (!(b.pdf > 0) || !std::isfinite(b.pdf) || !is_finite(b.wo)) return std::nullopt;
-    // weight = f |cos θo| / pdf. The lobe probability cancels F or 1 − F and the Jacobian cancels;
-    // with visible normals pdf_m = G1(wi) |wi·m| D / |cos θi|, which leaves G1(wo) (/ η_ti² for
-    // refraction, the radiance-mode factor).
+    return b.pdf > 0 && std::isfinite(b.pdf) && is_finite(b.wo);
+  }
+
+  // weight = f |cos θo| / pdf. The lobe probability cancels the lobe weight and the Jacobian
+  // cancels; with visible normals pdf_m = G1(wi) |wi·m| D / |cos θi|, which leaves G1(wo) (the
+  // caller divides by η_ti² for refraction, the radiance-mode factor). 0 when not finite.
+  float weight_ratio(Vec3 wi, Vec3 m, float wi_m, float pdf_m, Vec3 wo) const {
     const float ratio = distr_.samples_visible_normals()
-                            ? distr_.G1(b.wo, m)
-                            : distr_.D(m) * distr_.G(wi, b.wo, m) * std::fabs(wi_m) / (std::fabs(cos_i) * pdf_m);
-    if (!(ratio > 0) || !std::isfinite(ratio)) return std::nullopt;
-    b.weight = with_factors(is_reflection ? ratio : ratio / (fr.eta_ti * fr.eta_ti), is_reflection, w);
-    return b;
+                            ? distr_.G1(wo, m)
+                            : distr_.D(m) * distr_.G(wi, wo, m) * std::fabs(wi_m) / (std::fabs(wi.z) * pdf_m);
+    return std::isfinite(ratio) ? ratio : 0.0f;
   }
 
   MicrofacetDistribution distr_;
   std::shared_ptr<const IorSpectrum> int_, ext_;
   std::shared_ptr<Spectrum> reflectance_, transmittance_;
+  std::shared_ptr<const FresnelTerm> coating_;  // null: the bare interface
   bool dispersive_;
   float constant_eta_ = 1.0f;  // for a dispersive index: the one at kPdfWavelengthNm, for pdf()
+  float constant_int_ = 1.0f;  // int_ior when it is not dispersive (the coating's substrate)
+  // pdf() has no wavelengths, but under a coating the lobe probability depends on them: pdf()
+  // uses this fixed set, the midpoints of the four strata of the visible pdf (435, 514, 579 and
+  // 671 nm), only the hero when the index is dispersive. The path integrator takes the pdf of the
+  // path's own wavelengths from eval_and_sample and BsdfSample::pdf, which are exact.
+  SampledWavelengths pdf_wavelengths_ = SampledWavelengths::sample(0.125f);
 };
 
 }  // namespace
@@ -179,22 +306,31 @@ std::unique_ptr<Bsdf> make_roughdielectric_bsdf(const MicrofacetDistribution& di
                                                 std::shared_ptr<const IorSpectrum> int_ior,
                                                 std::shared_ptr<const IorSpectrum> ext_ior,
                                                 std::shared_ptr<Spectrum> specular_reflectance,
-                                                std::shared_ptr<Spectrum> specular_transmittance) {
+                                                std::shared_ptr<Spectrum> specular_transmittance,
+                                                std::shared_ptr<const FresnelTerm> coating) {
+  if (coating) ext_ior = coating->ambient_ior();
   if (!int_ior || !ext_ior) throw std::invalid_argument("roughdielectric: int_ior and ext_ior are required");
   if (!specular_reflectance) specular_reflectance = make_uniform_spectrum(1.0f);
   if (!specular_transmittance) specular_transmittance = make_uniform_spectrum(1.0f);
   return std::make_unique<RoughDielectricBsdf>(distribution, std::move(int_ior), std::move(ext_ior),
-                                               std::move(specular_reflectance), std::move(specular_transmittance));
+                                               std::move(specular_reflectance), std::move(specular_transmittance),
+                                               std::move(coating));
 }
 
-std::unique_ptr<Bsdf> build_roughdielectric_bsdf(const SceneNode& node) {
+std::unique_ptr<Bsdf> build_roughdielectric_bsdf(const SceneNode& node, std::shared_ptr<const FresnelTerm> coating) {
   // Mitsuba 3's defaults: BK7 inside (1.5046), air outside (1.000277).
   auto int_ior = ior_parameter(node, "int_ior", 1.5046);
-  auto ext_ior = ior_parameter(node, "ext_ior", 1.000277);
+  std::shared_ptr<const IorSpectrum> ext_ior;
+  if (!coating) {
+    ext_ior = ior_parameter(node, "ext_ior", 1.000277);
+  } else if (const Property* p = node.find("ext_ior")) {
+    throw SceneError(p->loc, node.describe() + ": parameter 'ext_ior': a coated base takes its exterior "
+                                               "index from the coating; set ext_ior on the coating");
+  }
   const MicrofacetDistribution distribution = microfacet_parameter(node);
   return make_roughdielectric_bsdf(distribution, std::move(int_ior), std::move(ext_ior),
                                    reflectance_property(node, "specular_reflectance", 1.0f),
-                                   reflectance_property(node, "specular_transmittance", 1.0f));
+                                   reflectance_property(node, "specular_transmittance", 1.0f), std::move(coating));
 }
 
 }  // namespace spectra

@@ -17,6 +17,12 @@
 // (normal incidence; rough_bsdf_test derives and checks the α = 1 closed form
 // E(μ) = 2 (1 − ln 2) / (1 + μ)).
 //
+// As the base of a `thinfilm` or `multilayer` (a coating, fresnel_term.h), the coating's power
+// reflectance R(λ) at the microfacet's angle wi·h replaces F, on the substrate n(λ) + i k(λ) (the
+// ideal mirror is n = 0, k = 1); the microfacet geometry, the sampling and the pdf are unchanged.
+// The coating's T(λ) is the power absorbed by the metal. A coated base takes no ext_ior: the
+// coating's is the exterior (an ext_ior on the base is an error naming it).
+//
 // | parameter            | type                 | default | meaning                                     |
 // |----------------------|----------------------|---------|---------------------------------------------|
 // | material             | string               | none    | Au, Ag, Cu, Al (tables in core/data/conductors), or none = ideal mirror (F = 1) |
@@ -32,9 +38,13 @@
 //                               <float name="alpha" value="0.2"/></bsdf>
 //   <bsdf type="roughconductor"><string name="material" value="Al"/>
 //                               <float name="alpha_u" value="0.05"/><float name="alpha_v" value="0.3"/></bsdf>
+//   <bsdf type="thinfilm"><float name="thickness" value="230"/><float name="film_ior" value="2.6"/>
+//     <bsdf type="roughconductor"><string name="material" value="Au"/><float name="alpha" value="0.15"/></bsdf>
+//   </bsdf>
 #include <memory>
 
 #include "spectra/bsdf.h"
+#include "spectra/fresnel_term.h"
 #include "spectra/microfacet.h"
 #include "spectra/scene_description.h"
 #include "spectra/spectrum.h"
@@ -42,13 +52,18 @@
 namespace spectra {
 
 // eta and k both null: an ideal mirror microsurface (F = 1). Otherwise both set, with n ≥ 0 and
-// k ≥ 0 over 360–830 nm (std::invalid_argument otherwise).
+// k ≥ 0 over 360–830 nm (std::invalid_argument otherwise). `coating` (fresnel_term.h) replaces
+// the bare Fresnel term; null keeps the bare interface and its inline code.
 std::unique_ptr<Bsdf> make_roughconductor_bsdf(const MicrofacetDistribution& distribution,
                                                std::shared_ptr<Spectrum> eta,
                                                std::shared_ptr<Spectrum> k,
-                                               std::shared_ptr<Spectrum> specular_reflectance);
+                                               std::shared_ptr<Spectrum> specular_reflectance,
+                                               std::shared_ptr<const FresnelTerm> coating = nullptr);
 
-// Builds the plugin from its scene node; SceneError naming the parameter on bad input.
-std::unique_ptr<Bsdf> build_roughconductor_bsdf(const SceneNode& node);
+// Builds the plugin from its scene node; SceneError naming the parameter on bad input. With a
+// coating (the node is the base of a `thinfilm` or `multilayer`), an ext_ior on the node is an
+// error naming its file:line.
+std::unique_ptr<Bsdf> build_roughconductor_bsdf(const SceneNode& node,
+                                                std::shared_ptr<const FresnelTerm> coating = nullptr);
 
 }  // namespace spectra

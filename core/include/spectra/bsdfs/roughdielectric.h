@@ -37,6 +37,18 @@
 // dispersive index it uses the index at 589.3 nm (n_d); the path integrator's MIS takes the pdf
 // of the hero wavelength from eval_and_sample, which is exact.
 //
+// Under a coating (the base of a `thinfilm` or `multilayer`; fresnel_term.h) the coating's R(λ)
+// and T(λ) at the microfacet's signed angle wi·h (the stack reversed from inside) replace F and
+// 1 − F in both terms above, on the substrate int_ior; the coating's ambient index replaces
+// ext_ior (an ext_ior on the base is an error naming it). Half vectors, D, G and the Jacobians
+// stay the bare interface's (n sin θ is conserved through parallel layers). Reflection or
+// refraction at the sampled microfacet is chosen with reflect_probability of the path's
+// wavelengths instead of F, and pdf() uses the same choice with its F replaced by P_r; R + T ≤ 1
+// per microfacet, the rest is absorbed in the layers. P_r depends on the wavelengths, which pdf()
+// does not have: it uses a fixed set (435, 514, 579, 671 nm), exact in eval_and_sample
+// and in a sample's pdf. A dispersive substrate or ambient terminates the secondary wavelengths
+// at every call, as the bare interface does (the refracted half vector depends on λ).
+//
 // | parameter              | type                 | default        | meaning                         |
 // |------------------------|----------------------|----------------|---------------------------------|
 // | int_ior                | float or string      | bk7 (1.5046)   | interior index: a number, a name (named_constant_ior) or "glass:<name>" (dispersive), as `dielectric` |
@@ -52,9 +64,13 @@
 //                                <string name="int_ior" value="bk7"/></bsdf>
 //   <bsdf type="roughdielectric"><float name="alpha_u" value="0.05"/><float name="alpha_v" value="0.3"/>
 //                                <string name="int_ior" value="glass:sf11"/></bsdf>
+//   <bsdf type="thinfilm"><float name="thickness" value="350"/><float name="film_ior" value="1.33"/>
+//     <bsdf type="roughdielectric"><float name="int_ior" value="1.5"/><float name="alpha" value="0.2"/></bsdf>
+//   </bsdf>
 #include <memory>
 
 #include "spectra/bsdf.h"
+#include "spectra/fresnel_term.h"
 #include "spectra/ior.h"
 #include "spectra/microfacet.h"
 #include "spectra/scene_description.h"
@@ -62,13 +78,19 @@
 
 namespace spectra {
 
+// `coating` (fresnel_term.h) replaces the bare Fresnel term and its ambient index replaces ext_ior
+// (which may then be null); null keeps the bare interface and its inline code.
 std::unique_ptr<Bsdf> make_roughdielectric_bsdf(const MicrofacetDistribution& distribution,
                                                 std::shared_ptr<const IorSpectrum> int_ior,
                                                 std::shared_ptr<const IorSpectrum> ext_ior,
                                                 std::shared_ptr<Spectrum> specular_reflectance,
-                                                std::shared_ptr<Spectrum> specular_transmittance);
+                                                std::shared_ptr<Spectrum> specular_transmittance,
+                                                std::shared_ptr<const FresnelTerm> coating = nullptr);
 
-// Builds the plugin from its scene node; SceneError naming the parameter on bad input.
-std::unique_ptr<Bsdf> build_roughdielectric_bsdf(const SceneNode& node);
+// Builds the plugin from its scene node; SceneError naming the parameter on bad input. With a
+// coating (the node is the base of a `thinfilm` or `multilayer`), an ext_ior on the node is an
+// error: the coating's ext_ior is the exterior.
+std::unique_ptr<Bsdf> build_roughdielectric_bsdf(const SceneNode& node,
+                                                 std::shared_ptr<const FresnelTerm> coating = nullptr);
 
 }  // namespace spectra

@@ -6,10 +6,13 @@
 // They replace the base's bare Fresnel term (fresnel_term.h); the base keeps its directions.
 //
 // Base (exactly one of the two):
-//  - a nested `dielectric` or `conductor` (`roughdielectric` / `roughconductor` once they exist):
-//    the film lies on its surface, between ext_ior and the base's int_ior (or eta + ik). The base
-//    must not set its own ext_ior. A dielectric base is two-sided: light from inside the substrate
-//    sees the film in reverse order (substrate | film | ext). A conductor base is one-sided.
+//  - a nested `dielectric`, `conductor`, `roughdielectric` or `roughconductor`: the film lies on
+//    its surface, between ext_ior and the base's int_ior (or eta + ik). The base must not set its
+//    own ext_ior. A dielectric base is two-sided: light from inside the substrate sees the film in
+//    reverse order (substrate | film | ext). A conductor base is one-sided. On a rough base the
+//    film follows the microsurface: its R and T are taken at each microfacet's angle wi·h, and
+//    the rough base chooses between reflection and refraction at the microfacet with the lobe
+//    probability below (roughdielectric.h, roughconductor.h).
 //  - thin_walled=true with no child: ext_ior on both sides; light is reflected or transmitted
 //    straight through (a bubble wall, whose two faces are parallel). No refraction, no bending.
 //
@@ -23,7 +26,8 @@
 // changes how much is reflected at each wavelength, not where it goes (n sin θ is conserved across
 // parallel layers, so the directions are those of the bare base interface). Only a refraction into
 // a dispersive base (int_ior="glass:...") terminates the secondary wavelengths, as the bare base
-// does; a reflection never does, and a thin-walled film never does.
+// does; a reflection never does, and a thin-walled film never does. A dispersive `roughdielectric`
+// base terminates them at every reflection and refraction, as the bare one does.
 //
 // | parameter   | type                  | default  | meaning                                          |
 // |-------------|-----------------------|----------|--------------------------------------------------|
@@ -32,7 +36,7 @@
 // | film_k      | float or spectrum     | 0        | film extinction coefficient k ≥ 0 (absorbing film) |
 // | ext_ior     | float, string         | 1        | exterior index, same forms as film_ior           |
 // | thin_walled | boolean               | false    | free-standing film with ext_ior on both sides (no base) |
-// | (child)     | bsdf                  | none     | the base: dielectric or conductor                |
+// | (child)     | bsdf                  | none     | the base: dielectric, conductor, roughdielectric or roughconductor |
 //
 // Cost: a scene without a thinfilm never runs film optics (the bases hold a null term). A film
 // costs one airy_film_lanes per sample, all four hero wavelengths at once (thin_film.h;
@@ -42,6 +46,9 @@
 //     <float name="thickness" value="500"/><float name="film_ior" value="1.33"/></bsdf>
 //   <bsdf type="thinfilm"><float name="thickness" value="120"/><float name="film_ior" value="1.45"/>
 //     <bsdf type="conductor"><string name="material" value="Au"/></bsdf></bsdf>
+//   <bsdf type="thinfilm"><float name="thickness" value="230"/><float name="film_ior" value="2.6"/>
+//     <bsdf type="roughconductor"><string name="material" value="Au"/>
+//       <string name="distribution" value="ggx"/><float name="alpha" value="0.15"/></bsdf></bsdf>
 //   <bsdf type="thinfilm"><texture name="thickness" type="bubble_thickness"/>
 //     <boolean name="thin_walled" value="true"/></bsdf>
 #include <memory>
