@@ -1,17 +1,18 @@
 // Rough-base benchmark: the cost of `roughconductor` and `roughdielectric`, bare and under a
 // coating (`thinfilm`, `multilayer`), per call of sample(), eval() and eval_and_sample() (with a
-// light direction), 4 hero wavelengths, in ns per call: medians of several runs over the same set
-// of directions, random numbers and wavelength sets. The bare rows are the no-regression figures
+// light direction), 4 hero wavelengths, in ns per call: the fastest of several runs over the same
+// set of directions, random numbers and wavelength sets, in thread CPU time (on a shared machine
+// the wall clock counts the time other processes take; the fastest run is the least disturbed). The bare rows are the no-regression figures
 // of the coating hook (fresnel_term.h: a null term keeps the inline Fresnel code); run this
 // binary built from two commits to compare them. A coated case that the build cannot make (an
 // older commit without coated rough bases) prints "n/a".
 //
-//   build/bench/rough_base_bench [--runs 15] [--csv out/rough_base_bench.csv]
+//   build/bench/rough_base_bench [--runs 15] [--bare-only] [--csv out/rough_base_bench.csv]
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -26,9 +27,10 @@ using namespace spectra;
 
 namespace {
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
+double thread_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
 }
 
 std::unique_ptr<Bsdf> bsdf_from(const std::string& xml, std::vector<SceneDescription>& keep) {
@@ -81,7 +83,7 @@ double ns_per_call(const Bsdf& bsdf, const Inputs& in, Call call, int runs) {
   volatile float sink = 0;
   for (int r = 0; r < runs; ++r) {
     float acc = 0;
-    const auto t0 = std::chrono::steady_clock::now();
+    const double t0 = thread_seconds();
     for (size_t i = 0; i < n; ++i) {
       SampledWavelengths w = SampledWavelengths::sample(in.ul[i]);
       if (call == Call::Sample) {
@@ -94,10 +96,10 @@ double ns_per_call(const Bsdf& bsdf, const Inputs& in, Call call, int runs) {
         acc += v.f_light[0] + v.pdf_light + (v.sample ? v.sample->weight[0] : 0.0f);
       }
     }
-    times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() * 1e9 / n);
+    times.push_back((thread_seconds() - t0) * 1e9 / double(n));
     sink = sink + acc;
   }
-  return median(times);
+  return *std::min_element(times.begin(), times.end());
 }
 
 }  // namespace
@@ -105,12 +107,14 @@ double ns_per_call(const Bsdf& bsdf, const Inputs& in, Call call, int runs) {
 int main(int argc, char** argv) {
   int runs = 15;
   std::string csv_path;
+  bool bare_only = false;
   for (int i = 1; i < argc; ++i) {
     const std::string k = argv[i];
     if (k == "--runs" && i + 1 < argc) runs = std::atoi(argv[++i]);
+    else if (k == "--bare-only") bare_only = true;
     else if (k == "--csv" && i + 1 < argc) csv_path = argv[++i];
     else {
-      std::fprintf(stderr, "usage: rough_base_bench [--runs N] [--csv FILE]\n");
+      std::fprintf(stderr, "usage: rough_base_bench [--runs N] [--bare-only] [--csv FILE]\n");
       return 2;
     }
   }
@@ -142,11 +146,13 @@ int main(int argc, char** argv) {
           <bsdf type="layer"><float name="ior" value="1.46"/><float name="thickness" value="94"/></bsdf>)" + rc + "</bsdf>",
        false},
   };
-  std::printf("== rough BSDF cost, ns per call (4 hero wavelengths; median of %d runs of 32768 calls)\n", runs);
+  std::printf("== rough BSDF cost, ns per call (4 hero wavelengths; fastest of %d runs of 32768 calls, thread CPU time)\n",
+              runs);
   std::printf("  %-42s %10s %10s %16s\n", "bsdf", "sample", "eval+pdf", "eval_and_sample");
   std::vector<SceneDescription> keep;
   const Inputs upper = make_inputs(false), sphere = make_inputs(true);
   for (const Case& c : cases) {
+    if (bare_only && c.name.find("(bare") == std::string::npos) continue;
     std::unique_ptr<Bsdf> bsdf;
     try {
       bsdf = bsdf_from(c.xml, keep);

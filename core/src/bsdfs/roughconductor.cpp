@@ -83,13 +83,18 @@ class RoughConductorBsdf final : public Bsdf {
 
   // F(cos θ between the direction and the microfacet normal) × specular_reflectance. Under a
   // coating the term's R at the microfacet's angle replaces F; its T is absorbed by the metal.
+  // Kept out of line so that the bare path stays as small as it was without coatings.
   static SampledSpectrum fresnel(float cos_theta_h, const Spectra& s) {
-    if (s.coating) return s.reflectance * s.coating->eval(std::clamp(cos_theta_h, 0.0f, 1.0f), s.n, s.k, s.w, s.si).R;
+    if (s.coating) return coated_fresnel(cos_theta_h, s);
     if (s.mirror) return s.reflectance;
     SampledSpectrum f = s.reflectance;
     const float c = std::clamp(cos_theta_h, 0.0f, 1.0f);
     for (int i = 0; i < kNumWavelengths; ++i) f[i] *= fresnel_conductor(c, s.n[i], s.k[i]).R;
     return f;
+  }
+
+  [[gnu::noinline]] static SampledSpectrum coated_fresnel(float cos_theta_h, const Spectra& s) {
+    return s.reflectance * s.coating->eval(std::clamp(cos_theta_h, 0.0f, 1.0f), s.n, s.k, s.w, s.si).R;
   }
 
   SampledSpectrum eval_with(Vec3 wi, Vec3 wo, const Spectra& s) const {
