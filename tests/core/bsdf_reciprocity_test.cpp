@@ -203,7 +203,7 @@ TEST(Reciprocity, CoatedRoughBases) {
        {1.33, 1.5}},
   };
   for (const Case& k : cases) {
-    const SceneNode& node = node_of(k.xml);
+    const SceneNode& node = bsdf_node(k.xml);
     const auto b = node.type == "thinfilm" ? build_thinfilm_bsdf(node) : build_multilayer_bsdf(node);
     const Counts c = check_reciprocity(*b, k.sides);
     EXPECT_GT(c.reflection, 500) << k.xml;

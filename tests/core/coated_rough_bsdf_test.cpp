@@ -15,6 +15,7 @@
 #include <random>
 #include <vector>
 
+#include "bsdf_test_helpers.h"
 #include "chi2.h"
 #include "render_helpers.h"
 #include "spectra/bsdfs/conductor.h"
@@ -31,16 +32,11 @@ namespace {
 constexpr double kPiD = 3.14159265358979323846;
 const SurfaceInteraction kSi{};
 
-Vec3 direction_at(double theta_degrees, double phi_degrees = 30.0, bool below = false) {
-  const double t = theta_degrees * kPiD / 180, p = phi_degrees * kPiD / 180;
-  const double z = std::cos(t) * (below ? -1 : 1);
-  return Vec3(float(std::sin(t) * std::cos(p)), float(std::sin(t) * std::sin(p)), float(z));
-}
+using test::direction_at;
 
+// The BSDF of one <bsdf> written inline, built by its plugin's builder.
 std::unique_ptr<Bsdf> bsdf_from(const std::string& xml) {
-  static std::vector<SceneDescription> keep;  // nodes live as long as their description
-  keep.push_back(parse_scene_description("<scene version=\"3.0.0\">" + xml + "</scene>", "inline.xml"));
-  const SceneNode& node = *keep.back().root->children.at(0);
+  const SceneNode& node = test::bsdf_node(xml);
   if (node.type == "thinfilm") return build_thinfilm_bsdf(node);
   if (node.type == "multilayer") return build_multilayer_bsdf(node);
   if (node.type == "conductor") return build_conductor_bsdf(node);
@@ -84,7 +80,7 @@ std::string stack(const std::string& base) {
 // ---------------------------------------------------------------------------------- chi-square
 
 constexpr int kSamples = 300000;
-constexpr int kPassingChi2Tests = 12 + 16 + 5;
+constexpr int kPassingChi2Tests = 6 + 8 + 5;
 // pdf() evaluates the lobe probability at this wavelength set (roughdielectric.h); other sets go
 // through eval_and_sample.
 constexpr float kPdfLambdaU = 0.125f;
@@ -92,9 +88,11 @@ constexpr float kPdfLambdaU = 0.125f;
 test::Chi2Options options_for(float alpha_min) {
   test::Chi2Options o;
   o.test_count = kPassingChi2Tests;
-  o.cos_theta_bins = alpha_min < 0.4f ? 100 : 40;
+  // Enough rows to resolve the narrowest lobe (α = 0.1 spans ~0.02 in cos θ near the normal);
+  // each bin's pdf integral costs film evaluations, so no more than needed.
+  o.cos_theta_bins = alpha_min < 0.2f ? 100 : alpha_min < 0.4f ? 50 : 30;
   o.phi_bins = 36;
-  o.integration_eps = 1e-7;  // the pdfs are float functions
+  o.integration_eps = 1e-6;  // the pdfs are float functions, each evaluation a film term
   o.integration_max_depth = 10;
   return o;
 }
@@ -118,15 +116,26 @@ test::ChiSquareResult bsdf_chi2(const Bsdf& sampler, const Bsdf& density, Vec3 w
       kSamples, options_for(alpha_min));
 }
 
+// Each roughness (isotropic 0.1, 0.3, 0.5 and anisotropic 0.1 × 0.4) at two of the incidence
+// angles, so that every angle meets a narrow and a wide lobe.
 struct Roughness {
   float u, v;
+  std::vector<double> theta_outside, theta_inside;
 };
-const Roughness kRoughness[] = {{0.1f, 0.1f}, {0.3f, 0.3f}, {0.5f, 0.5f}, {0.1f, 0.4f}};
+const Roughness kRoughness[] = {{0.1f, 0.1f, {0.0}, {60.0}},
+                                {0.3f, 0.3f, {60.0}, {30.0}},
+                                {0.5f, 0.5f, {0.0}, {60.0}},
+                                {0.1f, 0.4f, {60.0}, {30.0}}};
 
 TEST(CoatedRoughChi2, FilmOverRoughGoldFollowsPdf) {
-  for (const Roughness& a : kRoughness) {
+  // The coating changes the conductor's weights, not its sampling: the pdf is the bare one's, so
+  // this checks that the coated path keeps it (the bare lobes are tested in rough_bsdf_test).
+  const double thetas[][2] = {{0.0, 75.0}, {40.0, -1}, {75.0, -1}, {0.0, 40.0}};  // -1: none
+  for (int j = 0; j < 4; ++j) {
+    const Roughness& a = kRoughness[j];
     const auto b = bsdf_from(film(230, 2.6, rough_gold(a.u, a.v)));
-    for (double theta : {0.0, 40.0, 75.0}) {
+    for (double theta : thetas[j]) {
+      if (theta < 0) continue;
       const auto r = bsdf_chi2(*b, *b, direction_at(theta), std::min(a.u, a.v));
       std::printf("film over roughconductor Au (%.2f, %.2f) theta_i %4.1f: p = %.3g, pdf integral %.4f, valid %.4f\n",
                   a.u, a.v, theta, r.p_value, r.pdf_integral, r.valid_fraction);
@@ -142,7 +151,7 @@ TEST(CoatedRoughChi2, FilmOverRoughGlassFollowsPdfFromBothSides) {
   for (const Roughness& a : kRoughness) {
     const auto b = bsdf_from(film(180, 2.0, rough_glass(a.u, a.v)));
     for (bool inside : {false, true})
-      for (double theta : inside ? std::vector<double>{30.0, 60.0} : std::vector<double>{0.0, 60.0}) {
+      for (double theta : inside ? a.theta_inside : a.theta_outside) {
         const auto r = bsdf_chi2(*b, *b, direction_at(theta, 30.0, inside), std::min(a.u, a.v));
         std::printf("film over roughdielectric (%.2f, %.2f) %s theta_i %4.1f: p = %.3g, pdf integral %.4f, valid %.4f\n",
                     a.u, a.v, inside ? "inside " : "outside", theta, r.p_value, r.pdf_integral, r.valid_fraction);
