@@ -21,14 +21,36 @@ constexpr float kPdfWavelengthNm = 589.3f;
 
 Vec3 reflect(Vec3 wi, Vec3 m) { return m * (2.0f * dot(wi, m)) - wi; }
 
-// f |cos θo| and pdf of one (wi, wo) pair, without the specular factors. geometry() leaves out
-// the microfacet's lobe weight as well: F or 1 − F of the bare interface, R(λ) or T(λ) (and the
-// lobe probability P_r or 1 − P_r) under a coating.
+// f |cos θo| and pdf of one (wi, wo) pair, without the specular factors.
 struct Lobe {
   float f_cos = 0;
   float pdf = 0;
-  float wi_h = 0;  // cos θ of wi on the half vector (h.z > 0): > 0 from outside, < 0 from inside
   bool reflect = false;
+};
+
+// The half vector of one (wi, wo) pair and the factors of its f |cos θo| and pdf (Walter 2007
+// eq. 13-21), before the microfacet's lobe weight: F or 1 − F of the bare interface, R(λ) or T(λ)
+// (and the lobe probability P_r or 1 − P_r) under a coating.
+struct Microfacet {
+  bool valid = false, reflect = false;
+  float wi_h = 0;  // cos θ of wi on the half vector (h.z > 0): > 0 from outside, < 0 from inside
+  float wo_h = 0, cos_i = 0, D = 0, G = 0, pdf_h = 0, eta_rel = 1, denom2 = 1;
+
+  // f |cos θo| and pdf with the lobe weight `weight`, multiplied in the order the bare interface
+  // always used: Beckmann's tails reach float denormals, where the order changes the value.
+  Lobe weighted(float weight) const {
+    Lobe l;
+    l.reflect = reflect;
+    if (reflect) {
+      l.f_cos = weight * D * G / (4.0f * std::fabs(cos_i));
+      l.pdf = weight * pdf_h / (4.0f * std::fabs(wo_h));
+    } else {
+      l.f_cos = std::fabs(wi_h * wo_h) * weight * D * G / (std::fabs(cos_i) * denom2);
+      l.pdf = weight * pdf_h * eta_rel * eta_rel * std::fabs(wo_h) / denom2;
+    }
+    if (!std::isfinite(l.f_cos) || !std::isfinite(l.pdf)) return {};
+    return l;
+  }
 };
 
 // A coated pair: f |cos θo| at every hero wavelength and the pdf.
@@ -129,48 +151,39 @@ class RoughDielectricBsdf final : public Bsdf {
     return f;
   }
 
-  // The pair's half vector, D, G and Jacobian (Walter 2007 eq. 13-21), per unit lobe weight.
-  Lobe geometry(Vec3 wi, Vec3 wo, float eta) const {
-    Lobe l;
+  Microfacet geometry(Vec3 wi, Vec3 wo, float eta) const {
+    Microfacet m;
     const float cos_i = wi.z, cos_o = wo.z;
-    if (!(cos_i * cos_o != 0)) return l;  // grazing or NaN
-    l.reflect = cos_i * cos_o > 0;
+    if (!(cos_i * cos_o != 0)) return m;  // grazing or NaN
+    m.reflect = cos_i * cos_o > 0;
+    m.cos_i = cos_i;
     // η_rel = n(wo side) / n(wi side).
-    const float eta_rel = l.reflect ? 1.0f : (cos_i > 0 ? eta : 1.0f / eta);
-    Vec3 h = wi + wo * eta_rel;
+    m.eta_rel = m.reflect ? 1.0f : (cos_i > 0 ? eta : 1.0f / eta);
+    Vec3 h = wi + wo * m.eta_rel;
     const float len = norm(h);
-    if (!(len > 0)) return l;
+    if (!(len > 0)) return m;
     h = h * ((h.z < 0 ? -1.0f : 1.0f) / len);
-    const float wi_h = dot(wi, h), wo_h = dot(wo, h);
+    m.wi_h = dot(wi, h), m.wo_h = dot(wo, h);
     // Each direction must see the front of h from its own side of the macrosurface.
-    if (!(wi_h * cos_i > 0) || !(wo_h * cos_o > 0)) return l;
-    const float D = distr_.D(h);
-    const float G = distr_.G(wi, wo, h);
-    if (!(D > 0) || !(G > 0)) return l;
-    const float pdf_h = distr_.pdf(cos_i > 0 ? wi : -wi, h);
-    if (l.reflect) {
-      l.f_cos = D * G / (4.0f * std::fabs(cos_i));
-      l.pdf = pdf_h / (4.0f * std::fabs(wo_h));
-    } else {
-      const float denom = wi_h + eta_rel * wo_h;
-      const float denom2 = denom * denom;
-      l.f_cos = std::fabs(wi_h * wo_h) * D * G / (std::fabs(cos_i) * denom2);
-      l.pdf = pdf_h * eta_rel * eta_rel * std::fabs(wo_h) / denom2;
+    if (!(m.wi_h * cos_i > 0) || !(m.wo_h * cos_o > 0)) return m;
+    m.D = distr_.D(h);
+    m.G = distr_.G(wi, wo, h);
+    if (!(m.D > 0) || !(m.G > 0)) return m;
+    m.pdf_h = distr_.pdf(cos_i > 0 ? wi : -wi, h);
+    if (!m.reflect) {
+      const float denom = m.wi_h + m.eta_rel * m.wo_h;
+      m.denom2 = denom * denom;
     }
-    if (!std::isfinite(l.f_cos) || !std::isfinite(l.pdf)) return {};
-    l.wi_h = wi_h;
-    return l;
+    m.valid = true;
+    return m;
   }
 
   // The bare interface: the microfacet's Fresnel reflectance F(wi·h) weighs and chooses the lobes.
   Lobe evaluate(Vec3 wi, Vec3 wo, float eta) const {
-    Lobe l = geometry(wi, wo, eta);
-    if (!(l.f_cos > 0)) return {};
-    const float F = std::clamp(fresnel_dielectric(l.wi_h, eta).R, 0.0f, 1.0f);
-    const float weight = l.reflect ? F : 1.0f - F;
-    l.f_cos *= weight;
-    l.pdf *= weight;
-    return l;
+    const Microfacet m = geometry(wi, wo, eta);
+    if (!m.valid) return {};
+    const float F = std::clamp(fresnel_dielectric(m.wi_h, eta).R, 0.0f, 1.0f);
+    return m.weighted(m.reflect ? F : 1.0f - F);
   }
 
   // The coating's R(λ), T(λ) at the microfacet's angle cos θ = wi·m on the substrate int_ior. T
@@ -189,9 +202,11 @@ class RoughDielectricBsdf final : public Bsdf {
   // of the path's wavelengths chooses it, as in sample_coated.
   CoatedLobe evaluate_coated(const SurfaceInteraction& si, Vec3 wi, Vec3 wo, float eta,
                              const SampledWavelengths& w) const {
-    const Lobe g = geometry(wi, wo, eta);
+    const Microfacet m = geometry(wi, wo, eta);
+    if (!m.valid) return {};
+    const Lobe g = m.weighted(1.0f);
     if (!(g.f_cos > 0)) return {};
-    const FresnelRT f = coating_rt(si, g.wi_h, eta, w);
+    const FresnelRT f = coating_rt(si, m.wi_h, eta, w);
     const float p_reflect = reflect_probability(f, w);
     if (p_reflect < 0) return {};
     CoatedLobe l;
