@@ -12,25 +12,22 @@
 // acts as a semi-infinite substrate (the plane is index-matched black: no reflection inside).
 // Colours are compared in CIELAB with the sky's own white as the reference white, by CIEDE2000.
 //
-// What a render can show in a test's time. Each camera path picks reflection or transmission at
-// the film with probability P ≥ ¼ (thinfilm.h) and carries R(λ)/P, and its four hero wavelengths
-// estimate X, Y and Z with a spread of their own. The two multiply, and the sampler decorrelates
-// its dimensions (padding, sobol_sampler.cpp), so stratifying each of them does not remove their
-// product: a camera sample's X, Y, Z scatter by ~50–60 % (effective, from the pixels' spread;
-// printed), 0.3–0.9 % for an image of 16×16 pixels × 128 spp, which is a seed-to-seed CIEDE2000
-// of ~0.15 (median) and up to ~0.6 on the pale high-order films (printed). ≤ 0.1 at every
-// thickness with noise well below it needs ~10 M camera samples per film (the noise falls as
-// 1/√N), about 300 times this test's budget. So the test asserts what the noise allows, with
-// statistics that know the noise:
-//   - each image's mean XYZ against tmm by its Mahalanobis distance under the covariance of the
-//     mean (from the 256 independent pixels), χ²(3) for an unbiased renderer, and their sum
-//     χ²(3 · films) (each film has its own seed, so the terms are independent); a bias of the
-//     order of the noise, ~0.1–0.3 CIEDE2000 per film and less over the sequence, fails;
+// The noise. A path that chose one lobe at the film at random (probability P ≥ ¼, weight R(λ)/P)
+// would scale all four hero wavelengths of a camera sample by the same 0 or R/P: a lightness
+// noise of ~50–60 % per sample, a seed-to-seed CIEDE2000 of ~0.15 at this test's budget and
+// ~10 M samples per film to resolve 0.1. The path integrator therefore follows both lobes of a
+// film (Bsdf::split_delta_lobes, once per path); what is left is the spread of the four hero
+// wavelengths, a few percent per sample (printed), so 16×16 pixels × 128 spp resolve ~0.01.
+// The test asserts:
+//   - CIEDE2000 ≤ 0.1 to tmm at every thickness, both configurations (issue 5's criterion), and
+//     a seed-to-seed spread far below that (so the check resolves it);
 //   - the same renders with a 1.36 film, and the naive two-beam formula of the original project as
-//     the reference, must both be rejected (the test can fail);
-//   - the bare sky, which has no lobe choice and little noise, must match the tool's white within
-//     CIEDE2000 0.1 (the sky spectrum and the Lab white are those the renderer uses).
-// It prints the CIEDE2000 to tmm per configuration (median, max), dominated by that noise.
+//     the reference, exceed 0.1 (the test can fail);
+//   - the bare sky must match the tool's white within CIEDE2000 0.1 (the sky spectrum and the
+//     Lab white are those the renderer uses);
+//   - the pinhole's corner rays move the exact colour by far less than 0.1.
+// The remaining differences (~0.02 at most) are of the order of the reference's own: the corner
+// rays' 0.354° and the tool's 1 nm sums against the renderer's continuous wavelengths.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -139,30 +136,6 @@ Xyz xyz(const double* v) { return {v[0], v[1], v[2]}; }
 
 double delta_e(const Xyz& a, const double* b) { return test::ciede2000(lab(a), lab(xyz(b))); }
 
-// (m − ref)ᵀ Σ⁻¹ (m − ref) for an unbiased mean is Hotelling's T² = 3(n − 1)/(n − 3) F(3, n − 3)
-// over n pixels; scaled by (n − 3)/(n − 1) it is χ²(3) to within 1/n. Returns −1 when Σ is
-// degenerate (a black film: every pixel exactly 0).
-double mahalanobis2(const ImageColour& c, const double* ref) {
-  const auto& a = c.cov;
-  const double det = a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) -
-                     a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
-                     a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
-  const double scale = a[0][0] * a[1][1] * a[2][2];
-  if (!(scale > 0) || !(det > 1e-9 * scale)) return -1;
-  double inv[3][3];
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) {
-      const int i1 = (j + 1) % 3, i2 = (j + 2) % 3, j1 = (i + 1) % 3, j2 = (i + 2) % 3;
-      inv[i][j] = (a[i1][j1] * a[i2][j2] - a[i1][j2] * a[i2][j1]) / det;
-    }
-  const double d[3] = {c.mean[0] - ref[0], c.mean[1] - ref[1], c.mean[2] - ref[2]};
-  double q = 0;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) q += d[i] * inv[i][j] * d[j];
-  constexpr double n = kSide * kSide;
-  return q * (n - 3) / (n - 1);
-}
-
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v[v.size() / 2];
@@ -172,41 +145,23 @@ const tmm_reference::FlatFilmColour* references(Base b) {
   return b == Base::Air ? tmm_reference::kFlatFilmInAir : tmm_reference::kFlatFilmOnGlass;
 }
 
-// Sums of Mahalanobis distances against a reference over a set of films.
-struct Chi2Sum {
-  double statistic = 0;
-  int dof = 0;
-  double worst_single_p = 1;
-  void add(double d2) {
-    if (d2 < 0) return;
-    statistic += d2;
-    dof += 3;
-    worst_single_p = std::min(worst_single_p, test::chi2_survival(d2, 3));
-  }
-  double p() const { return dof ? test::chi2_survival(statistic, dof) : 1.0; }
-};
-
 void check_flat_film(Base base) {
   const auto* ref = references(base);
-  std::vector<double> dE, dE_corner, spread, rel_sd;
-  Chi2Sum fit, naive;
+  std::vector<double> dE, dE_naive, dE_corner, spread, rel_sd;
   int64_t invalid = 0;
   for (int i = 0; i < kFilms; ++i) {
     const double d = ref[i].thickness_nm;
     ASSERT_EQ(d, 10.0 * i);
     // A seed of its own per film: with one seed every film would see the same numbers, and the
-    // errors of neighbouring thicknesses would be correlated instead of independent χ² terms.
+    // errors of neighbouring thicknesses would be correlated.
     const uint64_t seed = (base == Base::Air ? 1000 : 2000) + uint64_t(i);
     const ImageColour c = render_film(d, base, 1.33, seed);
     invalid += c.invalid_samples;
     dE.push_back(delta_e(c.mean, ref[i].normal));
     dE_corner.push_back(test::ciede2000(lab(xyz(ref[i].normal)), lab(xyz(ref[i].corner))));
-    const double d2 = mahalanobis2(c, ref[i].normal);
-    fit.add(d2);
-    naive.add(mahalanobis2(c, ref[i].naive));
-    if (d2 >= 0)
-      for (int k = 0; k < 3; ++k)
-        rel_sd.push_back(std::sqrt(c.cov[k][k] * kSide * kSide * spp()) / ref[i].normal[k]);
+    dE_naive.push_back(delta_e(c.mean, ref[i].naive));
+    for (int k = 0; k < 3; ++k)
+      if (c.cov[k][k] > 0) rel_sd.push_back(std::sqrt(c.cov[k][k] * kSide * kSide * spp()) / ref[i].normal[k]);
     // The seed-to-seed spread of the image's colour, on every 5th film (every 25th in a long run):
     // ΔE between two seeds.
     if (i % (spp() > 128 ? 25 : 5) == 0)
@@ -227,21 +182,20 @@ void check_flat_film(Base base) {
               "sample's X, Y, Z scatter by %.0f%% (median of the relative standard deviations)\n",
               spread.size(), median(spread), *std::max_element(spread.begin(), spread.end()),
               100 * median(rel_sd));
-  std::printf("  against tmm: chi2 %.1f for %d dof (p = %.3g), smallest single-film p %.3g; the "
-              "corner ray's %.3f deg moves the exact colour by at most CIEDE2000 %.2g\n",
-              fit.statistic, fit.dof, fit.p(), fit.worst_single_p, tmm_reference::kCornerAngleDeg,
-              *std::max_element(dE_corner.begin(), dE_corner.end()));
-  std::printf("  control, the naive two-beam formula as the reference: chi2 %.3g for %d dof "
-              "(p = %.3g)\n",
-              naive.statistic, naive.dof, naive.p());
+  const double corner = *std::max_element(dE_corner.begin(), dE_corner.end());
+  const double naive = *std::max_element(dE_naive.begin(), dE_naive.end());
+  std::printf("  the corner ray's %.3f deg moves the exact colour by at most CIEDE2000 %.2g; control, "
+              "the naive two-beam formula as the reference: CIEDE2000 up to %.2f\n",
+              tmm_reference::kCornerAngleDeg, corner, naive);
   EXPECT_EQ(invalid, 0);
-  // Unbiased within the noise: the whole sequence (p > 1e-3 per configuration) and every film
-  // (Šidák-corrected for the 2 × 151 films of the suite).
-  EXPECT_GT(fit.p(), 1e-3) << name(base);
-  EXPECT_GT(fit.worst_single_p, test::sidak_significance(1e-3, 2 * kFilms)) << name(base);
-  EXPECT_LT(naive.p(), 1e-12) << name(base);
+  EXPECT_LE(*worst, 0.1) << name(base) << " at " << 10.0 * double(worst - dE.begin()) << " nm";
+  // The check resolves 0.1: two seeds differ by far less.
+  EXPECT_LT(*std::max_element(spread.begin(), spread.end()), 0.03) << name(base);
+  // The criterion rejects the naive formula (on glass, where the film reflects little, the
+  // missing bounces matter least).
+  EXPECT_GT(naive, 0.1) << name(base);
   // The pinhole's spread of angles is far below what the check resolves.
-  EXPECT_LT(*std::max_element(dE_corner.begin(), dE_corner.end()), 0.05);
+  EXPECT_LT(corner, 0.05);
 }
 
 TEST(FlatFilmRender, FreeStandingFilmInAirMatchesTmmUnderAWhiteSky) {
@@ -250,26 +204,24 @@ TEST(FlatFilmRender, FreeStandingFilmInAirMatchesTmmUnderAWhiteSky) {
 
 TEST(FlatFilmRender, FilmOnGlassMatchesTmmUnderAWhiteSky) { check_flat_film(Base::Glass); }
 
-// A 1.36 film (2.3% off in index) must be rejected by the same statistic: the test can fail.
+// A 1.36 film (2.3% off in index) must fail the same criterion: the test can fail.
 TEST(FlatFilmRender, AFilmIndexOf1_36IsRejected) {
   for (Base base : {Base::Air, Base::Glass}) {
     const auto* ref = references(base);
-    Chi2Sum wrong;
     double worst = 0;
     for (int i = 0; i < kFilms; i += 10) {
       const ImageColour c = render_film(ref[i].thickness_nm, base, 1.36, 3000 + uint64_t(i));
-      wrong.add(mahalanobis2(c, ref[i].normal));
       worst = std::max(worst, delta_e(c.mean, ref[i].normal));
     }
-    std::printf("control, film_ior 1.36 against the 1.33 reference (%s, every 10th film): chi2 "
-                "%.3g for %d dof (p = %.3g), CIEDE2000 up to %.2f\n",
-                name(base), wrong.statistic, wrong.dof, wrong.p(), worst);
-    EXPECT_LT(wrong.p(), 1e-12) << name(base);
+    std::printf("control, film_ior 1.36 against the 1.33 reference (%s, every 10th film): "
+                "CIEDE2000 up to %.2f\n",
+                name(base), worst);
+    EXPECT_GT(worst, 0.1) << name(base);
   }
 }
 
-// The sky itself, seen directly: no lobe choice, so only the hero wavelengths' spread, which the
-// sampler stratifies. Its colour must be the tool's white: the sky spectrum (D65 at unit
+// The sky itself, seen directly: only the hero wavelengths' spread, which the sampler
+// stratifies. Its colour must be the tool's white: the sky spectrum (D65 at unit
 // luminance) and the Lab white of the checks above are those the renderer uses.
 TEST(FlatFilmRender, TheSkyIsTheReferenceWhite) {
   const std::string xml = R"(<scene version="3.0.0">

@@ -281,7 +281,9 @@ TEST(ThinFilmFurnace, LosslessBubbleVanishesUnderConstantSky) {
       1024, 50);
   std::printf("bubble furnace: centre (%.4f, %.4f, %.4f), corners (%.4f, %.4f, %.4f)\n", centre.x, centre.y,
               centre.z, corners.x, corners.y, corners.z);
-  for (int c = 0; c < 3; ++c) EXPECT_NEAR(centre[c], corners[c], 0.01 * corners[c]) << "channel " << c;
+  // Against the sky's exact value: D65 develops to linear sRGB (1, 1, 1) (film_test). The
+  // corners, sky alone, carry the same ~0.5% of spectral noise as the centre.
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(centre[c], 1.0, 0.01) << "channel " << c;
   EXPECT_EQ(invalid, 0);
 }
 
@@ -290,7 +292,24 @@ TEST(ThinFilmFurnace, CoatedGlassSphereVanishesUnderConstantSky) {
       furnace(film_xml("350", "1.33", R"(<bsdf type="dielectric"><float name="int_ior" value="1.5"/></bsdf>)"), 1024, 100);
   std::printf("coated glass furnace: centre (%.4f, %.4f, %.4f), corners (%.4f, %.4f, %.4f)\n", centre.x, centre.y,
               centre.z, corners.x, corners.y, corners.z);
-  for (int c = 0; c < 3; ++c) EXPECT_NEAR(centre[c], corners[c], 0.01 * corners[c]) << "channel " << c;
+  // Against the sky's exact value: D65 develops to linear sRGB (1, 1, 1) (film_test). The
+  // corners, sky alone, carry the same ~0.5% of spectral noise as the centre.
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(centre[c], 1.0, 0.01) << "channel " << c;
+  EXPECT_EQ(invalid, 0);
+}
+
+// Over dispersive glass (SF11) the refracted branch of the integrator's split (Bsdf::
+// split_delta_lobes) drops its secondary wavelengths while the reflected one keeps them: each
+// branch's radiance must be rescaled to the parent path's wavelengths for the sphere to vanish
+// (without it the refracted hero would count a quarter, and the dropped wavelengths too). Paths that keep one wavelength are
+// noisier (the red reads 0.967 at 2048 spp): 2 % at 8192 spp, where the centre reads (0.991,
+// 1.003, 1.006), and (0.990, 1.007, 1.008) without the split.
+TEST(ThinFilmFurnace, CoatedDispersiveGlassSphereVanishesUnderConstantSky) {
+  const auto [centre, corners, invalid] = furnace(
+      film_xml("350", "1.33", R"(<bsdf type="dielectric"><string name="int_ior" value="glass:sf11"/></bsdf>)"), 8192, 100);
+  std::printf("coated SF11 furnace: centre (%.4f, %.4f, %.4f), corners (%.4f, %.4f, %.4f)\n", centre.x, centre.y,
+              centre.z, corners.x, corners.y, corners.z);
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(centre[c], 1.0, 0.02) << "channel " << c;
   EXPECT_EQ(invalid, 0);
 }
 

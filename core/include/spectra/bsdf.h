@@ -72,6 +72,12 @@ class Bsdf {
   // the side opposite its normal, or null when that medium does not absorb. The path integrator
   // attenuates the segments a path travels inside by exp(−σa·t) (Beer–Lambert).
   virtual const Spectrum* interior_sigma_a() const { return nullptr; }
+  // True when the path integrator should follow both delta lobes (reflection and transmission)
+  // of this delta-only surface, once per path, instead of choosing one. For interference
+  // coatings: their colour rides on a reflectance of a few percent, and a random lobe choice
+  // scales every hero wavelength of a path by the same 0 or R/P, a lightness noise far above the
+  // colour differences the film makes (flat_film_render_test measures it).
+  virtual bool split_delta_lobes() const { return false; }
 };
 
 }  // namespace spectra

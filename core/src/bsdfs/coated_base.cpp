@@ -21,6 +21,7 @@ class ThinWalledBsdf final : public Bsdf {
     if (!ambient_->dispersive()) constant_ambient_ = float(ambient_->eta(550.0));
   }
   unsigned flags() const override { return kBsdfDeltaReflection | kBsdfDeltaTransmission; }
+  bool split_delta_lobes() const override { return true; }
 
   // Delta lobes have no density with respect to solid angle.
   SampledSpectrum eval(const SurfaceInteraction&, Vec3, Vec3, SampledWavelengths&) const override { return {}; }

@@ -27,6 +27,7 @@ class DielectricBsdf final : public Bsdf {
   }
   unsigned flags() const override { return kBsdfDeltaReflection | kBsdfDeltaTransmission; }
   const Spectrum* interior_sigma_a() const override { return sigma_a_.get(); }
+  bool split_delta_lobes() const override { return coating_ != nullptr; }
 
   // Delta lobes have no density with respect to solid angle.
   SampledSpectrum eval(const SurfaceInteraction&, Vec3, Vec3, SampledWavelengths&) const override { return {}; }

@@ -19,6 +19,17 @@ SampledSpectrum transmittance(const Spectrum& sigma_a, const SampledWavelengths&
   return tr;
 }
 
+// Radiance gathered by a branch of a path that carried its own copy of the wavelengths, expressed
+// for the parent's: the film divides by the parent's pdfs, so a branch that dropped its secondary
+// wavelengths (pdf 0, hero pdf / N) is rescaled to give the same estimate.
+SampledSpectrum for_parent_wavelengths(const SampledSpectrum& L, const SampledWavelengths& branch,
+                                       const SampledWavelengths& parent) {
+  SampledSpectrum out(0.0f);
+  for (int i = 0; i < kNumWavelengths; ++i)
+    if (branch.pdf(i) > 0) out[i] = L[i] * (parent.pdf(i) / branch.pdf(i));
+  return out;
+}
+
 class PathIntegrator final : public Integrator {
  public:
   PathIntegrator(int max_depth, int rr_depth, bool hide)
@@ -27,52 +38,120 @@ class PathIntegrator final : public Integrator {
 
   SampledSpectrum Li(const Scene& scene, const Ray& camera_ray, SampledWavelengths& w,
                      Sampler& sampler, PathStats& stats) const override {
-    SampledSpectrum L(0.0f), beta(1.0f);
-    Ray ray = camera_ray;
+    PathState path;
+    path.ray = camera_ray;
+    path.prev_p = camera_ray.o;
+    return trace(scene, path, w, sampler, stats);
+  }
+
+  std::string to_string() const override {
+    return "path(max_depth=" + (max_depth_ == std::numeric_limits<int>::max() ? std::string("-1") : std::to_string(max_depth_)) +
+           ", rr_depth=" + std::to_string(rr_depth_) + ")";
+  }
+
+
+ private:
+  // The state a path carries from vertex to vertex; a split copies it into each branch.
+  struct PathState {
+    Ray ray;
+    SampledSpectrum beta{1.0f};
     float eta_scale = 1.0f;      // tracks radiance compression through refraction for RR
     float prev_bsdf_pdf = 0.0f;  // solid-angle pdf of the direction that led here
     bool prev_delta = true;      // the camera ray counts as a delta event (no MIS)
-    Vec3 prev_p = ray.o;
-    const float choice_pdf = emitter_choice_pdf(scene);
+    Vec3 prev_p;
     // σa of the absorbing dielectric the path is inside, or null. Set when a transmission enters
     // a surface that declares interior absorption, cleared when one leaves such a surface; a
     // camera ray starts outside every medium. Nested absorbing media are not tracked (leaving
     // the inner one clears the state).
     const Spectrum* medium_sigma_a = nullptr;
-
     // `depth` counts segments traced so far: the camera ray is segment 1 (Mitsuba's max_depth).
-    for (int depth = 1;; ++depth) {
-      const auto si = scene.intersect(ray);
+    int depth = 1;
+    bool may_split = true;  // a path splits at most once (Bsdf::split_delta_lobes), cost ≤ 2×
+  };
+
+  // Moves `p` along the sampled continuation `bs` from `si`; false when the path ends there.
+  bool advance(PathState& p, const SurfaceInteraction& si, const Bsdf& bsdf, const BsdfSample& bs,
+               const SampledSpectrum& weight, Sampler& sampler) const {
+    p.beta *= weight;
+    p.eta_scale *= bs.eta * bs.eta;
+    if ((bs.lobe & (kBsdfDeltaTransmission | kBsdfGlossyTransmission)) && bsdf.interior_sigma_a())
+      p.medium_sigma_a = cos_theta(bs.wo) < 0 ? bsdf.interior_sigma_a() : nullptr;
+    p.prev_delta = (bs.lobe & kBsdfDelta) != 0;
+    p.prev_bsdf_pdf = bs.pdf;
+    p.prev_p = si.p;
+    p.ray = si.spawn(si.shading.to_world(bs.wo));
+    const float beta_max = p.beta.max_value();
+    if (!(beta_max > 0)) return false;
+    if (p.depth >= rr_depth_) {
+      // Survival probability from the throughput with the refraction factor undone.
+      const float q = std::min(beta_max * p.eta_scale, 0.95f);
+      if (sampler.get_1d() >= q) return false;
+      p.beta *= 1.0f / q;
+    }
+    ++p.depth;
+    return true;
+  }
+
+  // Follows both delta lobes of `bsdf` at `si`, each with the weight f·|cos θo| (the sample's
+  // weight times its discrete probability) and its own wavelengths. Returns their radiance for
+  // `w`. A lobe the surface cannot take (none transmitted under total internal reflection) is
+  // skipped: the other one then carries all the energy.
+  SampledSpectrum split(const Scene& scene, const PathState& p, const SurfaceInteraction& si,
+                        const Bsdf& bsdf, Vec3 wi, Vec2 u_dir, SampledWavelengths& w, Sampler& sampler,
+                        PathStats& stats) const {
+    SampledSpectrum L(0.0f);
+    // u = 0 picks reflection whenever it has any probability, u just below 1 transmission.
+    const struct { float u; unsigned lobe; } lobes[2] = {{0.0f, kBsdfDeltaReflection},
+                                                          {std::nextafter(1.0f, 0.0f), kBsdfDeltaTransmission}};
+    for (const auto& lobe : lobes) {
+      SampledWavelengths wb = w;
+      const std::optional<BsdfSample> bs = bsdf.sample(si, wi, lobe.u, u_dir, wb);
+      if (!bs || bs->lobe != lobe.lobe || !(bs->pdf > 0)) continue;
+      if (!w.secondary_terminated() && wb.secondary_terminated()) ++stats.secondary_terminated;
+      PathState branch = p;
+      branch.may_split = false;
+      if (!advance(branch, si, bsdf, *bs, bs->weight * bs->pdf, sampler)) continue;
+      L += for_parent_wavelengths(trace(scene, branch, wb, sampler, stats), wb, w);
+    }
+    return L;
+  }
+
+  SampledSpectrum trace(const Scene& scene, PathState p, SampledWavelengths& w, Sampler& sampler,
+                        PathStats& stats) const {
+    SampledSpectrum L(0.0f);
+    const float choice_pdf = emitter_choice_pdf(scene);
+    for (;;) {
+      const auto si = scene.intersect(p.ray);
       ++stats.rays;
-      if (medium_sigma_a) {
-        beta *= transmittance(*medium_sigma_a, w, si ? norm(si->p - ray.o) : std::numeric_limits<float>::infinity());
-        if (beta.is_black()) break;
+      if (p.medium_sigma_a) {
+        p.beta *= transmittance(*p.medium_sigma_a, w, si ? norm(si->p - p.ray.o) : std::numeric_limits<float>::infinity());
+        if (p.beta.is_black()) break;
       }
 
       if (!si) {
         for (const Emitter* env : scene.environment_emitters()) {
-          if (depth == 1 && hide_emitters_) break;
-          const SampledSpectrum Le = env->eval_environment(ray.d, w);
+          if (p.depth == 1 && hide_emitters_) break;
+          const SampledSpectrum Le = env->eval_environment(p.ray.d, w);
           float weight = 1.0f;
-          if (!prev_delta) weight = power_heuristic(prev_bsdf_pdf, env->pdf(prev_p, nullptr, ray.d) * choice_pdf);
-          L += beta * Le * weight;
+          if (!p.prev_delta) weight = power_heuristic(p.prev_bsdf_pdf, env->pdf(p.prev_p, nullptr, p.ray.d) * choice_pdf);
+          L += p.beta * Le * weight;
         }
         break;
       }
 
-      if (si->shape->emitter && !(depth == 1 && hide_emitters_)) {
-        const SampledSpectrum Le = si->shape->emitter->eval_surface(*si, -ray.d, w);
+      if (si->shape->emitter && !(p.depth == 1 && hide_emitters_)) {
+        const SampledSpectrum Le = si->shape->emitter->eval_surface(*si, -p.ray.d, w);
         if (!Le.is_black()) {
           float weight = 1.0f;
-          if (!prev_delta)
-            weight = power_heuristic(prev_bsdf_pdf, si->shape->emitter->pdf(prev_p, &*si, ray.d) * choice_pdf);
-          L += beta * Le * weight;
+          if (!p.prev_delta)
+            weight = power_heuristic(p.prev_bsdf_pdf, si->shape->emitter->pdf(p.prev_p, &*si, p.ray.d) * choice_pdf);
+          L += p.beta * Le * weight;
         }
       }
 
-      if (depth >= max_depth_ || !si->shape->bsdf) break;
+      if (p.depth >= max_depth_ || !si->shape->bsdf) break;
       const Bsdf& bsdf = *si->shape->bsdf;
-      const Vec3 wi = si->shading.to_local(-ray.d);
+      const Vec3 wi = si->shading.to_local(-p.ray.d);
 
       // Next-event estimation: one more segment, so only while depth + 1 <= max_depth. The
       // numbers are drawn in a fixed order (light choice, light, lobe, direction) whatever
@@ -81,6 +160,11 @@ class PathIntegrator final : public Integrator {
       const Vec2 u_light = sampler.get_2d();
       const float u_lobe = sampler.get_1d();
       const Vec2 u_dir = sampler.get_2d();
+      if (p.may_split && !bsdf.has_smooth() && bsdf.split_delta_lobes()) {
+        // A delta-only surface has nothing to gain from a light sample.
+        L += split(scene, p, *si, bsdf, wi, u_dir, w, sampler, stats);
+        break;
+      }
       std::optional<ChosenEmitterSample> ls;
       Vec3 wo_light;
       if (bsdf.has_smooth()) {
@@ -93,42 +177,20 @@ class PathIntegrator final : public Integrator {
         ++stats.rays;
         if (!scene.occluded(shadow_ray(*si, ls->sample))) {
           const float weight = ls->sample.is_delta ? 1.0f : power_heuristic(ls->pdf, v.pdf_light);
-          SampledSpectrum Ld = beta * v.f_light * ls->sample.radiance * (weight / ls->pdf);
-          if (medium_sigma_a) Ld *= transmittance(*medium_sigma_a, w, ls->sample.dist);
+          SampledSpectrum Ld = p.beta * v.f_light * ls->sample.radiance * (weight / ls->pdf);
+          if (p.medium_sigma_a) Ld *= transmittance(*p.medium_sigma_a, w, ls->sample.dist);
           L += Ld;
         }
       }
 
       const std::optional<BsdfSample>& bs = v.sample;
       if (!bs) break;
-      beta *= bs->weight;
       if (!was_terminated && w.secondary_terminated()) ++stats.secondary_terminated;
-      eta_scale *= bs->eta * bs->eta;
-      if ((bs->lobe & (kBsdfDeltaTransmission | kBsdfGlossyTransmission)) && bsdf.interior_sigma_a())
-        medium_sigma_a = cos_theta(bs->wo) < 0 ? bsdf.interior_sigma_a() : nullptr;
-      prev_delta = (bs->lobe & kBsdfDelta) != 0;
-      prev_bsdf_pdf = bs->pdf;
-      prev_p = si->p;
-      ray = si->spawn(si->shading.to_world(bs->wo));
-
-      const float beta_max = beta.max_value();
-      if (!(beta_max > 0)) break;
-      if (depth >= rr_depth_) {
-        // Survival probability from the throughput with the refraction factor undone.
-        const float q = std::min(beta_max * eta_scale, 0.95f);
-        if (sampler.get_1d() >= q) break;
-        beta *= 1.0f / q;
-      }
+      if (!advance(p, *si, bsdf, *bs, bs->weight, sampler)) break;
     }
     return L;
   }
 
-  std::string to_string() const override {
-    return "path(max_depth=" + (max_depth_ == std::numeric_limits<int>::max() ? std::string("-1") : std::to_string(max_depth_)) +
-           ", rr_depth=" + std::to_string(rr_depth_) + ")";
-  }
-
- private:
   int max_depth_, rr_depth_;
   bool hide_emitters_;
 };
