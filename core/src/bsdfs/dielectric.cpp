@@ -171,13 +171,7 @@ std::unique_ptr<Bsdf> make_dielectric_bsdf(std::shared_ptr<const IorSpectrum> in
 std::unique_ptr<Bsdf> build_dielectric_bsdf(const SceneNode& node, std::shared_ptr<const FresnelTerm> coating) {
   // Mitsuba 3's defaults: BK7 inside (1.5046), air outside (1.000277).
   auto int_ior = ior_parameter(node, "int_ior", 1.5046);
-  std::shared_ptr<const IorSpectrum> ext_ior;
-  if (!coating) {
-    ext_ior = ior_parameter(node, "ext_ior", 1.000277);
-  } else if (const Property* p = node.find("ext_ior")) {
-    throw SceneError(p->loc, node.describe() + ": parameter 'ext_ior': a coated base takes its exterior "
-                                               "index from the coating; set ext_ior on the coating");
-  }
+  auto ext_ior = ext_ior_parameter(node, coating != nullptr, 1.000277);
   auto r = reflectance_property(node, "specular_reflectance", 1.0f);
   auto t = reflectance_property(node, "specular_transmittance", 1.0f);
   auto sigma_a = unbounded_property(node, "sigma_a", 0.0f);

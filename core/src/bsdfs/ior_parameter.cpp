@@ -63,4 +63,16 @@ std::shared_ptr<const IorSpectrum> ior_parameter(const SceneNode& node, const st
   return make_constant(value);
 }
 
+void reject_coated_ext_ior(const SceneNode& node) {
+  if (const Property* p = node.find("ext_ior"))
+    throw SceneError(p->loc, node.describe() + ": parameter 'ext_ior': a coated base takes its exterior "
+                                               "index from the coating; set ext_ior on the coating");
+}
+
+std::shared_ptr<const IorSpectrum> ext_ior_parameter(const SceneNode& node, bool coated, double default_eta) {
+  if (!coated) return ior_parameter(node, "ext_ior", default_eta);
+  reject_coated_ext_ior(node);
+  return nullptr;
+}
+
 }  // namespace spectra

@@ -22,4 +22,12 @@ namespace spectra {
 std::shared_ptr<const IorSpectrum> ior_parameter(const SceneNode& node, const std::string& name,
                                                  double default_eta);
 
+// A coated base takes its exterior index from the coating (FresnelTerm::ambient_ior): an `ext_ior`
+// on the base node is a SceneError saying where the index belongs.
+void reject_coated_ext_ior(const SceneNode& node);
+
+// The `ext_ior` of a dielectric interface: ior_parameter(node, "ext_ior", default_eta) on a bare
+// base; null under a coating (`coated`), after reject_coated_ext_ior.
+std::shared_ptr<const IorSpectrum> ext_ior_parameter(const SceneNode& node, bool coated, double default_eta);
+
 }  // namespace spectra

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "bsdfs/conductor_parameter.h"
+#include "bsdfs/ior_parameter.h"
 #include "bsdfs/microfacet_parameter.h"
 #include "spectra/fresnel.h"
 #include "spectra/scene_error.h"
@@ -153,9 +154,7 @@ std::unique_ptr<Bsdf> make_roughconductor_bsdf(const MicrofacetDistribution& dis
 std::unique_ptr<Bsdf> build_roughconductor_bsdf(const SceneNode& node, std::shared_ptr<const FresnelTerm> coating) {
   // A conductor takes no ext_ior of its own (as Mitsuba 3), so a bare one reports it as unused
   // (find() would mark it used: only look under a coating, and say where the index belongs).
-  if (const Property* p = coating ? node.find("ext_ior") : nullptr)
-    throw SceneError(p->loc, node.describe() + ": parameter 'ext_ior': a coated base takes its exterior "
-                                               "index from the coating; set ext_ior on the coating");
+  if (coating) reject_coated_ext_ior(node);
   ConductorIndex index = conductor_index_parameter(node);
   const MicrofacetDistribution distribution = microfacet_parameter(node);
   return make_roughconductor_bsdf(distribution, std::move(index.eta), std::move(index.k),

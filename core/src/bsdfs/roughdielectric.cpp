@@ -216,15 +216,30 @@ class RoughDielectricBsdf final : public Bsdf {
     return l;
   }
 
-  std::optional<BsdfSample> sample_with(Vec3 wi, float u1, Vec2 u2, float eta, const SampledWavelengths& w) const {
+  // A microfacet normal m drawn from the normals visible from wi, its pdf and wi·m; empty when wi
+  // is grazing or m is unusable (zero pdf, or wi behind m while in front of the surface).
+  struct FacetSample {
+    Vec3 m;
+    float pdf_m = 0, wi_m = 0;
+  };
+  std::optional<FacetSample> sample_facet(Vec3 wi, Vec2 u2) const {
     const float cos_i = wi.z;
     if (!(cos_i != 0)) return std::nullopt;
     // The microsurface seen from inside is the same one: sample with wi mirrored to the exterior.
     const Vec3 wi_up = cos_i > 0 ? wi : -wi;
-    const Vec3 m = distr_.sample(wi_up, u2);
-    const float pdf_m = distr_.pdf(wi_up, m);
-    const float wi_m = dot(wi, m);
-    if (!(pdf_m > 0) || !(wi_m * cos_i > 0)) return std::nullopt;
+    FacetSample s;
+    s.m = distr_.sample(wi_up, u2);
+    s.pdf_m = distr_.pdf(wi_up, s.m);
+    s.wi_m = dot(wi, s.m);
+    if (!(s.pdf_m > 0) || !(s.wi_m * cos_i > 0)) return std::nullopt;
+    return s;
+  }
+
+  std::optional<BsdfSample> sample_with(Vec3 wi, float u1, Vec2 u2, float eta, const SampledWavelengths& w) const {
+    const std::optional<FacetSample> facet = sample_facet(wi, u2);
+    if (!facet) return std::nullopt;
+    const Vec3 m = facet->m;
+    const float pdf_m = facet->pdf_m, wi_m = facet->wi_m;
     const DielectricFresnel<float> fr = fresnel_dielectric(wi_m, eta);
     const float R = std::clamp(fr.R, 0.0f, 1.0f);
 
@@ -241,13 +256,10 @@ class RoughDielectricBsdf final : public Bsdf {
   // microfacet (not with the bare F), and each wavelength carries R(λ)/P_r or T(λ)/(1 − P_r).
   std::optional<BsdfSample> sample_coated(const SurfaceInteraction& si, Vec3 wi, float u1, Vec2 u2, float eta,
                                           const SampledWavelengths& w) const {
-    const float cos_i = wi.z;
-    if (!(cos_i != 0)) return std::nullopt;
-    const Vec3 wi_up = cos_i > 0 ? wi : -wi;
-    const Vec3 m = distr_.sample(wi_up, u2);
-    const float pdf_m = distr_.pdf(wi_up, m);
-    const float wi_m = dot(wi, m);
-    if (!(pdf_m > 0) || !(wi_m * cos_i > 0)) return std::nullopt;
+    const std::optional<FacetSample> facet = sample_facet(wi, u2);
+    if (!facet) return std::nullopt;
+    const Vec3 m = facet->m;
+    const float pdf_m = facet->pdf_m, wi_m = facet->wi_m;
     const DielectricFresnel<float> fr = fresnel_dielectric(wi_m, eta);
     const FresnelRT f = coating_rt(si, wi_m, eta, w);
     const float p_reflect = reflect_probability(f, w);
@@ -335,13 +347,7 @@ std::unique_ptr<Bsdf> make_roughdielectric_bsdf(const MicrofacetDistribution& di
 std::unique_ptr<Bsdf> build_roughdielectric_bsdf(const SceneNode& node, std::shared_ptr<const FresnelTerm> coating) {
   // Mitsuba 3's defaults: BK7 inside (1.5046), air outside (1.000277).
   auto int_ior = ior_parameter(node, "int_ior", 1.5046);
-  std::shared_ptr<const IorSpectrum> ext_ior;
-  if (!coating) {
-    ext_ior = ior_parameter(node, "ext_ior", 1.000277);
-  } else if (const Property* p = node.find("ext_ior")) {
-    throw SceneError(p->loc, node.describe() + ": parameter 'ext_ior': a coated base takes its exterior "
-                                               "index from the coating; set ext_ior on the coating");
-  }
+  auto ext_ior = ext_ior_parameter(node, coating != nullptr, 1.000277);
   const MicrofacetDistribution distribution = microfacet_parameter(node);
   return make_roughdielectric_bsdf(distribution, std::move(int_ior), std::move(ext_ior),
                                    reflectance_property(node, "specular_reflectance", 1.0f),
