@@ -1,12 +1,13 @@
 #include "spectra/bsdfs/diffuse.h"
 
+#include "bsdfs/one_pass_bsdf.h"
 #include "spectra/warp.h"
 
 namespace spectra {
 
 namespace {
 
-class DiffuseBsdf final : public Bsdf {
+class DiffuseBsdf final : public OnePassBsdf {
  public:
   explicit DiffuseBsdf(std::shared_ptr<const Texture> r) : reflectance_(std::move(r)) {}
   unsigned flags() const override { return kBsdfDiffuseReflection; }
@@ -20,11 +21,6 @@ class DiffuseBsdf final : public Bsdf {
   float pdf(const SurfaceInteraction&, Vec3 wi, Vec3 wo) const override {
     if (cos_theta(wi) <= 0 || cos_theta(wo) <= 0) return 0.0f;
     return warp::square_to_cosine_hemisphere_pdf(wo);
-  }
-
-  std::optional<BsdfSample> sample(const SurfaceInteraction& si, Vec3 wi, float u1, Vec2 u2,
-                                   SampledWavelengths& w) const override {
-    return eval_and_sample(si, wi, nullptr, u1, u2, w).sample;
   }
 
   // The reflectance is evaluated once for the light sample and the continuation.

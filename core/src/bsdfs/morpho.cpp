@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "bsdfs/one_pass_bsdf.h"
 #include "spectra/multilayer.h"
 #include "spectra/scene_error.h"
 #include "spectra/spectrum_property.h"
@@ -127,7 +128,7 @@ class LamellaSpread {
 
 Vec3 reflect(Vec3 w, Vec3 h) { return h * (2.0f * dot(w, h)) - w; }
 
-class MorphoBsdf final : public Bsdf {
+class MorphoBsdf final : public OnePassBsdf {
  public:
   explicit MorphoBsdf(const MorphoParameters& p)
       : params_(p),
@@ -149,11 +150,6 @@ class MorphoBsdf final : public Bsdf {
   float pdf(const SurfaceInteraction&, Vec3 wi, Vec3 wo) const override {
     if (!(cos_theta(wi) > 0) || !(cos_theta(wo) > 0)) return 0.0f;
     return pdf_of(wi, wo);
-  }
-
-  std::optional<BsdfSample> sample(const SurfaceInteraction& si, Vec3 wi, float u1, Vec2 u2,
-                                   SampledWavelengths& w) const override {
-    return eval_and_sample(si, wi, nullptr, u1, u2, w).sample;
   }
 
   // T(cosθi) and the pigment are computed once for the light sample and the continuation.

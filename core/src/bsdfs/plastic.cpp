@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "bsdfs/one_pass_bsdf.h"
 #include "bsdfs/plastic_parameters.h"
 #include "spectra/fresnel.h"
 #include "spectra/warp.h"
@@ -19,7 +20,7 @@ double fresnel_diffuse_reflectance(double eta) {
 
 namespace {
 
-class PlasticBsdf final : public Bsdf {
+class PlasticBsdf final : public OnePassBsdf {
  public:
   PlasticBsdf(float eta, std::shared_ptr<const Texture> d, std::shared_ptr<const Texture> s, bool nonlinear)
       : eta_(eta), inv_eta2_(1.0f / (eta * eta)), fdr_int_(float(fresnel_diffuse_reflectance(1.0 / eta))),
@@ -36,11 +37,6 @@ class PlasticBsdf final : public Bsdf {
     if (!(cos_theta(wi) > 0) || !(cos_theta(wo) > 0)) return 0.0f;
     return (1.0f - specular_probability(si, fresnel(cos_theta(wi)))) *
            warp::square_to_cosine_hemisphere_pdf(wo);
-  }
-
-  std::optional<BsdfSample> sample(const SurfaceInteraction& si, Vec3 wi, float u1, Vec2 u2,
-                                   SampledWavelengths& w) const override {
-    return eval_and_sample(si, wi, nullptr, u1, u2, w).sample;
   }
 
   // F(θi), the lobe probability and the base albedo are computed once for the light sample and

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "bsdfs/microfacet_parameter.h"
+#include "bsdfs/one_pass_bsdf.h"
 #include "bsdfs/plastic_parameters.h"
 #include "spectra/bsdfs/plastic.h"
 #include "spectra/fresnel.h"
@@ -77,7 +78,7 @@ double directional_albedo(const MicrofacetDistribution& d, Vec3 wi, float eta, b
   return sum;
 }
 
-class RoughPlasticBsdf final : public Bsdf {
+class RoughPlasticBsdf final : public OnePassBsdf {
  public:
   RoughPlasticBsdf(float eta, const MicrofacetDistribution& d, std::shared_ptr<const Texture> diffuse,
                    std::shared_ptr<const Texture> specular, bool nonlinear)
@@ -96,11 +97,6 @@ class RoughPlasticBsdf final : public Bsdf {
     const float p_glossy = glossy_probability(si, wi);
     if (!(p_glossy >= 0)) return 0.0f;
     return pdf_with(wi, wo, p_glossy);
-  }
-
-  std::optional<BsdfSample> sample(const SurfaceInteraction& si, Vec3 wi, float u1, Vec2 u2,
-                                   SampledWavelengths& w) const override {
-    return eval_and_sample(si, wi, nullptr, u1, u2, w).sample;
   }
 
   // The textures and the lobe probability are evaluated once for the light sample and the
