@@ -1,13 +1,16 @@
 #pragma once
 // Helpers shared by the BSDF suites of tests/core: directions given by their angles, the
 // unpolarised Fresnel reflectance of a dielectric interface written out independently of
-// core/src/optics, and the scene node of a <bsdf> written inline.
+// core/src/optics, the scene node of a <bsdf> written inline, and the directional albedo of a
+// glossy BSDF by its own sampler.
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <string>
 #include <type_traits>
 #include <vector>
 
+#include "spectra/bsdf.h"
 #include "spectra/scene_description.h"
 #include "spectra/vector.h"
 
@@ -43,6 +46,34 @@ inline const SceneNode& bsdf_node(const std::string& bsdf_xml) {
   static std::vector<SceneDescription> keep;  // nodes live as long as their description
   keep.push_back(parse_scene_description("<scene version=\"3.0.0\">" + bsdf_xml + "</scene>", "inline.xml"));
   return *keep.back().root->children.at(0);
+}
+
+// Directional albedo ∫ f |cos θo| dωo of a glossy BSDF as its mean sample weight (stratified over
+// an n × n grid, u1 random) at `wavelengths`, with the radiance-mode 1/η² of refraction undone
+// (η_ti² per transmitted sample) so that it counts energy; `reflected` is the glossy reflection's
+// part. It rests on the sampler's weights being f |cos θo| / pdf, which the suites check.
+struct Albedo {
+  SampledSpectrum total, reflected;
+};
+inline Albedo albedo(const Bsdf& b, Vec3 wi, const SampledWavelengths& wavelengths, int n = 256) {
+  const SurfaceInteraction si{};
+  Albedo a;
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<float> U(0.0f, 1.0f);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      SampledWavelengths w = wavelengths;
+      const Vec2 u((i + U(rng)) / n, (j + U(rng)) / n);
+      const auto s = b.sample(si, wi, U(rng), u, w);
+      if (!s) continue;
+      const bool refl = s->lobe == kBsdfGlossyReflection;
+      const SampledSpectrum e = s->weight * (refl ? 1.0f : s->eta * s->eta);
+      a.total += e;
+      if (refl) a.reflected += e;
+    }
+  a.total *= 1.0f / (n * n);
+  a.reflected *= 1.0f / (n * n);
+  return a;
 }
 
 }  // namespace spectra::test

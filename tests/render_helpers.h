@@ -1,5 +1,7 @@
 #pragma once
 // Helpers for tests that build or render small scenes written inline.
+#include <gtest/gtest.h>
+
 #include <map>
 #include <utility>
 #include <string>
@@ -26,6 +28,16 @@ inline std::string build_error(const std::string& xml) {
     return e.what();
   }
   return "(no error)";
+}
+
+// A scene of one sphere with `bsdf_xml` seen by a 4 × 4 camera, for the builder's errors: the
+// BSDF starts on line 4, so an error in its n-th line is reported at line n + 3.
+inline std::string sphere_scene_with(const std::string& bsdf_xml) {
+  return "<scene version=\"3.0.0\">\n"
+         "<sensor type=\"perspective\"><film type=\"hdrfilm\"><integer name=\"width\" value=\"4\"/>"
+         "<integer name=\"height\" value=\"4\"/></film></sensor>\n"
+         "<shape type=\"sphere\">\n" +
+         bsdf_xml + "\n</shape></scene>";
 }
 
 inline double mean_channel(const RgbImage& img, int c) {
@@ -75,6 +87,21 @@ inline SkyFurnace sphere_under_sky(const std::string& bsdf_xml, bool flip_normal
   for (int y : {0, 1, 14, 15})
     for (int x : {0, 1, 14, 15}) corners += r.image.at(x, y) * (1.0f / 16);
   return {centre, corners, r.stats.invalid_samples};
+}
+
+// The checks of the rough sphere furnaces (rough_bsdf_test, coated_rough_bsdf_test), each sphere
+// rendered by sphere_under_sky: a convex mirror sphere reflects each camera ray once into the sky,
+// so it shows its directional albedo near normal incidence, `mirror_albedo`, to 0.02 in every
+// channel; a rough glass sphere loses a little at each interaction and stays below the sky (up to
+// its 2 % noise) and above 0.8 of it. Neither may have invalid samples.
+inline void expect_rough_spheres_furnace(const SkyFurnace& mirror, double mirror_albedo, const SkyFurnace& glass) {
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_NEAR(mirror.centre[c] / mirror.corners[c], mirror_albedo, 0.02) << "channel " << c;
+    EXPECT_LT(glass.centre[c], glass.corners[c] * 1.02f) << "channel " << c;
+    EXPECT_GT(glass.centre[c], glass.corners[c] * 0.8f) << "channel " << c;
+  }
+  EXPECT_EQ(mirror.invalid_samples, 0);
+  EXPECT_EQ(glass.invalid_samples, 0);
 }
 
 }  // namespace spectra::test

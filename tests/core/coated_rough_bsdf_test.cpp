@@ -368,31 +368,6 @@ TEST(CoatedRough, OneLayerMultilayerEqualsTheFilm) {
 
 // ------------------------------------------------------------------------------- white furnace
 
-// Directional albedo as the mean sample weight (stratified over a 2D grid), with the radiance-mode
-// 1/η² of refraction undone so that it counts energy, split into reflection and transmission.
-struct Albedo {
-  SampledSpectrum total, reflected;
-};
-Albedo albedo(const Bsdf& b, Vec3 wi, const SampledWavelengths& wavelengths, int n = 256) {
-  Albedo a;
-  std::mt19937_64 rng(11);
-  std::uniform_real_distribution<float> U(0.0f, 1.0f);
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) {
-      SampledWavelengths w = wavelengths;
-      const Vec2 u((i + U(rng)) / n, (j + U(rng)) / n);
-      const auto s = b.sample(kSi, wi, U(rng), u, w);
-      if (!s) continue;
-      const bool refl = s->lobe == kBsdfGlossyReflection;
-      const SampledSpectrum e = s->weight * (refl ? 1.0f : s->eta * s->eta);
-      a.total += e;
-      if (refl) a.reflected += e;
-    }
-  a.total *= 1.0f / (n * n);
-  a.reflected *= 1.0f / (n * n);
-  return a;
-}
-
 TEST(CoatedRoughFurnace, LosslessFilmOverAMirrorMicrosurfaceKeepsTheBareAlbedo) {
   // On the ideal mirror (n = 0, k = 1, R = 1 at every angle) a lossless film reflects everything,
   // so the coated albedo is the bare one (the single-scatter masking loss of the microsurface);
@@ -404,8 +379,9 @@ TEST(CoatedRoughFurnace, LosslessFilmOverAMirrorMicrosurfaceKeepsTheBareAlbedo) 
       const auto bare = bsdf_from(mirror);
       const auto lossless = bsdf_from(film(300, 1.5, mirror));
       const auto absorbing = bsdf_from(film(300, 1.5, mirror, R"(<float name="film_k" value="0.05"/>)"));
-      const Albedo b = albedo(*bare, direction_at(theta), w), l = albedo(*lossless, direction_at(theta), w),
-                   a = albedo(*absorbing, direction_at(theta), w);
+      const test::Albedo b = test::albedo(*bare, direction_at(theta), w),
+                         l = test::albedo(*lossless, direction_at(theta), w),
+                         a = test::albedo(*absorbing, direction_at(theta), w);
       std::printf("mirror alpha %.1f theta %2.0f: bare %.5f, lossless film %.5f, absorbing film %.4f %.4f %.4f %.4f\n",
                   alpha, theta, b.total[0], l.total[0], a.total[0], a.total[1], a.total[2], a.total[3]);
       for (int i = 0; i < kNumWavelengths; ++i) {
@@ -428,7 +404,8 @@ TEST(CoatedRoughFurnace, CoatedGlassNeverExceedsOneAndAbsorbingFilmsLoseEnergy) 
       const auto lossless = bsdf_from(film(180, 2.0, rough_glass(alpha, alpha)));
       const auto absorbing = bsdf_from(film(40, 2.0, rough_glass(alpha, alpha), R"(<float name="film_k" value="0.5"/>)"));
       const Vec3 wi = direction_at(theta, 30.0, inside);
-      const Albedo b = albedo(*bare, wi, w), l = albedo(*lossless, wi, w), a = albedo(*absorbing, wi, w);
+      const test::Albedo b = test::albedo(*bare, wi, w), l = test::albedo(*lossless, wi, w),
+                         a = test::albedo(*absorbing, wi, w);
       std::printf("glass alpha %.1f %s theta %2.0f: bare R %.4f R+T %.4f; lossless film R %.4f R+T %.4f; absorbing "
                   "film R %.4f R+T %.4f\n",
                   alpha, inside ? "inside " : "outside", theta, b.reflected[0], b.total[0], l.reflected[0], l.total[0],
@@ -466,7 +443,7 @@ TEST(CoatedRoughFurnace, SmoothLimitOfCoatedRoughGoldIsTheTmmReflectance) {
     const auto b = bsdf_from(film(c.layers[0].thickness_nm, c.layers[0].n, gold));
     const SampledWavelengths w = at_wavelength(c.wavelength_nm);
     const double theta = c.theta_i_rad * 180 / kPiD;
-    const Albedo a = albedo(*b, direction_at(theta), w);
+    const test::Albedo a = test::albedo(*b, direction_at(theta), w);
     const double R = 0.5 * (c.R_s + c.R_p);
     std::printf("%s (alpha 0.005, %.1f nm): albedo %.5f, tmm R %.5f\n", name, w.lambda_nm(0), a.total[0], R);
     EXPECT_NEAR(a.total[0], R, 3e-3 * R) << name;
@@ -484,7 +461,7 @@ TEST(CoatedRoughFurnace, SmoothLimitOfCoatedRoughGoldIsTheSmoothCoatedConductor)
       SampledWavelengths ws = w;
       const auto s = smooth->sample(kSi, direction_at(theta), 0.5f, Vec2(0.5f, 0.5f), ws);
       ASSERT_TRUE(s);
-      const Albedo a = albedo(*rough, direction_at(theta), w, 128);
+      const test::Albedo a = test::albedo(*rough, direction_at(theta), w, 128);
       for (int i = 0; i < kNumWavelengths; ++i)
         EXPECT_NEAR(a.total[i], s->weight[i], 4e-3 * s->weight[i]) << "theta " << theta << " lambda " << w.lambda_nm(i);
       std::printf("Au under titania theta %2.0f, %.0f nm: rough (0.005) %.4f, smooth %.4f\n", theta, w.lambda_nm(0),
@@ -513,7 +490,7 @@ TEST(CoatedRoughFurnace, SmoothLimitOfCoatedRoughGlassIsRPlusTPlusAOne) {
                                       R"("/><float name="ext_ior" value=")" + num(n_ext) + R"("/>)"));
     const SampledWavelengths w = at_wavelength(c.wavelength_nm);
     const double theta = c.theta_i_rad * 180 / kPiD;
-    const Albedo a = albedo(*b, direction_at(theta, 30.0, k.inside), w, 384);
+    const test::Albedo a = test::albedo(*b, direction_at(theta, 30.0, k.inside), w, 384);
     const double R = 0.5 * (c.R_s + c.R_p), T = 0.5 * (c.T_s + c.T_p);
     std::printf("%s (alpha 0.005%s): R %.5f (tmm %.5f), R + T %.5f (tmm %.5f, A = %.4f)\n", k.name,
                 k.inside ? ", inside" : "", a.reflected[0], R, a.total[0], R + T, 1 - R - T);
@@ -532,18 +509,12 @@ TEST(CoatedRoughFurnace, SpheresUnderConstantSky) {
   const std::string mirror = R"(<bsdf type="roughconductor">)" + roughness(0.6f, 0.6f) + "</bsdf>";
   const auto coated_mirror = test::sphere_under_sky(film(300, 1.5, mirror), false, 10);
   const auto bare_mirror = bsdf_from(mirror);
-  const double e = albedo(*bare_mirror, direction_at(8.0), SampledWavelengths::sample(0.5f)).total[0];
+  const double e = test::albedo(*bare_mirror, direction_at(8.0), SampledWavelengths::sample(0.5f)).total[0];
   const auto glass = test::sphere_under_sky(film(350, 1.33, rough_glass(0.3f, 0.3f)), false, 100);
   std::printf("coated rough mirror sphere: centre/sky %.4f (bare albedo at 8 deg %.4f); coated rough glass sphere: "
               "centre/sky %.4f\n",
               coated_mirror.centre.y / coated_mirror.corners.y, e, glass.centre.y / glass.corners.y);
-  for (int c = 0; c < 3; ++c) {
-    EXPECT_NEAR(coated_mirror.centre[c] / coated_mirror.corners[c], e, 0.02) << "channel " << c;
-    EXPECT_LT(glass.centre[c], glass.corners[c] * 1.02f) << "channel " << c;
-    EXPECT_GT(glass.centre[c], glass.corners[c] * 0.8f) << "channel " << c;
-  }
-  EXPECT_EQ(coated_mirror.invalid_samples, 0);
-  EXPECT_EQ(glass.invalid_samples, 0);
+  test::expect_rough_spheres_furnace(coated_mirror, e, glass);
 }
 
 // ---------------------------------------------------------------------------------- dispersion
@@ -577,16 +548,8 @@ TEST(CoatedRough, OnlyADispersiveSubstrateTerminates) {
 
 // ------------------------------------------------------------------------------- builder errors
 
-std::string scene_with(const std::string& bsdf_xml) {
-  return "<scene version=\"3.0.0\">\n"
-         "<sensor type=\"perspective\"><film type=\"hdrfilm\"><integer name=\"width\" value=\"4\"/>"
-         "<integer name=\"height\" value=\"4\"/></film></sensor>\n"
-         "<shape type=\"sphere\">\n" +
-         bsdf_xml + "\n</shape></scene>";
-}
-
 TEST(CoatedRoughBuilder, ErrorsNameFileLineAndParameter) {
-  // The base sits on line 5 of scene_with's text: its own ext_ior conflicts with the coating's.
+  // The base sits on line 5 of sphere_scene_with's text: its own ext_ior conflicts with the coating's.
   const std::string glass_ext = "\n" R"(<bsdf type="roughdielectric"><float name="ext_ior" value="1.2"/>)" +
                                 roughness(0.2f, 0.2f) + "</bsdf>";
   const std::string gold_ext = "\n" R"(<bsdf type="roughconductor"><string name="material" value="Au"/>
@@ -606,15 +569,15 @@ TEST(CoatedRoughBuilder, ErrorsNameFileLineAndParameter) {
       {film(100, 1.33, R"(<bsdf type="roughdielectric"><float name="alpah" value="0.2"/></bsdf>)"), {"alpah"}},
   };
   for (const Case& c : cases) {
-    const std::string e = test::build_error(scene_with(c.bsdf));
+    const std::string e = test::build_error(test::sphere_scene_with(c.bsdf));
     for (const char* n : c.needles) EXPECT_NE(e.find(n), std::string::npos) << "'" << n << "' not in: " << e;
   }
   for (const std::string& ok : {film(100, 1.33, rough_gold(0.2f, 0.2f)), film(100, 1.33, rough_glass(0.1f, 0.3f)),
                                 stack(rough_gold(0.2f, 0.2f)), stack(rough_glass(0.2f, 0.2f, "glass:bk7")),
                                 film(100, 1.33, R"(<bsdf type="roughconductor">)" + roughness(0.2f, 0.2f) + "</bsdf>")})
-    EXPECT_EQ(test::build_error(scene_with(ok)), "(no error)") << ok;
+    EXPECT_EQ(test::build_error(test::sphere_scene_with(ok)), "(no error)") << ok;
   // A bare rough conductor has no ext_ior at all: an unused parameter, still an error.
-  EXPECT_NE(test::build_error(scene_with(gold_ext)), "(no error)");
+  EXPECT_NE(test::build_error(test::sphere_scene_with(gold_ext)), "(no error)");
 }
 
 }  // namespace

@@ -34,6 +34,7 @@ namespace {
 
 using test::direction_at;
 using test::fresnel_reference;
+using test::sphere_scene_with;
 
 constexpr double kPi = 3.14159265358979323846;
 const SurfaceInteraction kSi{};
@@ -275,20 +276,13 @@ TEST(PlasticFurnace, WhiteSphereUnderUniformSky) {
 
 // ------------------------------------------------------------------------------------ builder
 
-std::string scene_with(const std::string& bsdf_xml) {
-  return "<scene version=\"3.0.0\">\n"
-         "  <sensor type=\"perspective\"><film type=\"hdrfilm\"><integer name=\"width\" value=\"4\"/>"
-         "<integer name=\"height\" value=\"4\"/></film></sensor>\n"
-         "  <shape type=\"sphere\">\n" + bsdf_xml + "\n  </shape>\n</scene>";
-}
-
 void expect_error(const std::string& bsdf_xml, const std::vector<std::string>& needles) {
-  const std::string e = test::build_error(scene_with(bsdf_xml));
+  const std::string e = test::build_error(sphere_scene_with(bsdf_xml));
   for (const std::string& n : needles) EXPECT_NE(e.find(n), std::string::npos) << "'" << n << "' in: " << e;
 }
 
 TEST(PlasticBuilder, ErrorsNameFileLineAndParameter) {
-  // The bsdf starts on line 4 of scene_with's text; its parameters follow on line 5.
+  // The bsdf starts on line 4 of sphere_scene_with's text; its parameters follow on line 5.
   expect_error("<bsdf type=\"plastic\">\n<float name=\"int_ior\" value=\"-1.5\"/></bsdf>", {"bad.xml:5", "int_ior"});
   expect_error("<bsdf type=\"plastic\">\n<float name=\"int_ior\" value=\"nan\"/></bsdf>", {"bad.xml:5", "int_ior"});
   expect_error("<bsdf type=\"plastic\">\n<float name=\"ext_ior\" value=\"0\"/></bsdf>", {"bad.xml:5", "ext_ior"});
@@ -306,11 +300,11 @@ TEST(PlasticBuilder, ErrorsNameFileLineAndParameter) {
   expect_error("<bsdf type=\"plastic\">\n<float name=\"alpha\" value=\"0.1\"/></bsdf>",
                {"bad.xml:5", "unused parameter 'alpha'"});
   // Controls: Mitsuba's own snippets build.
-  EXPECT_EQ(test::build_error(scene_with(R"(<bsdf type="plastic"/>)")), "(no error)");
-  EXPECT_EQ(test::build_error(scene_with(R"(<bsdf type="plastic"><rgb name="diffuse_reflectance" value="0.940, 0.271, 0.361"/>
+  EXPECT_EQ(test::build_error(sphere_scene_with(R"(<bsdf type="plastic"/>)")), "(no error)");
+  EXPECT_EQ(test::build_error(sphere_scene_with(R"(<bsdf type="plastic"><rgb name="diffuse_reflectance" value="0.940, 0.271, 0.361"/>
       <float name="int_ior" value="1.9"/></bsdf>)")),
             "(no error)");
-  EXPECT_EQ(test::build_error(scene_with(R"(<bsdf type="plastic"><string name="int_ior" value="water"/>
+  EXPECT_EQ(test::build_error(sphere_scene_with(R"(<bsdf type="plastic"><string name="int_ior" value="water"/>
       <boolean name="nonlinear" value="true"/><float name="specular_reflectance" value="0.5"/></bsdf>)")),
             "(no error)");
   EXPECT_NE(supported_plugins("bsdf").find("plastic"), std::string::npos);
@@ -653,7 +647,7 @@ TEST(RoughPlasticBuilder, DefaultIsBeckmannAsMitsuba) {
 }
 
 TEST(RoughPlasticBuilder, ErrorsNameFileLineAndParameter) {
-  // The bsdf starts on line 4 of scene_with's text; its parameters follow on line 5.
+  // The bsdf starts on line 4 of sphere_scene_with's text; its parameters follow on line 5.
   expect_error("<bsdf type=\"roughplastic\">\n<float name=\"int_ior\" value=\"1\"/><float name=\"ext_ior\" value=\"1\"/></bsdf>",
                {"bad.xml:5", "int_ior", "differ"});
   expect_error("<bsdf type=\"roughplastic\">\n<string name=\"distribution\" value=\"phong\"/></bsdf>",
@@ -673,12 +667,12 @@ TEST(RoughPlasticBuilder, ErrorsNameFileLineAndParameter) {
   expect_error("<bsdf type=\"roughplastic\">\n<float name=\"alhpa\" value=\"0.1\"/></bsdf>",
                {"bad.xml:5", "unused parameter 'alhpa'"});
   // Controls: Mitsuba's forms build.
-  EXPECT_EQ(test::build_error(scene_with(R"(<bsdf type="roughplastic"/>)")), "(no error)");
-  EXPECT_EQ(test::build_error(scene_with(R"(<bsdf type="roughplastic"><float name="alpha" value="0.01"/>
+  EXPECT_EQ(test::build_error(sphere_scene_with(R"(<bsdf type="roughplastic"/>)")), "(no error)");
+  EXPECT_EQ(test::build_error(sphere_scene_with(R"(<bsdf type="roughplastic"><float name="alpha" value="0.01"/>
       <string name="distribution" value="ggx"/><float name="int_ior" value="1.5"/><float name="ext_ior" value="1"/>
       <boolean name="nonlinear" value="true"/><boolean name="sample_visible" value="false"/></bsdf>)")),
             "(no error)");
-  EXPECT_EQ(test::build_error(scene_with(R"(<bsdf type="roughplastic"><string name="distribution" value="beckmann"/>
+  EXPECT_EQ(test::build_error(sphere_scene_with(R"(<bsdf type="roughplastic"><string name="distribution" value="beckmann"/>
       <rgb name="diffuse_reflectance" value="0.1, 0.27, 0.36"/><float name="specular_reflectance" value="0.5"/></bsdf>)")),
             "(no error)");
   EXPECT_NE(supported_plugins("bsdf").find("roughplastic"), std::string::npos);

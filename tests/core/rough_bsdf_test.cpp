@@ -21,6 +21,7 @@
 namespace spectra {
 namespace {
 
+using test::Albedo;
 using test::direction_at;
 using test::fresnel_reference;
 
@@ -205,30 +206,10 @@ TEST(RoughBsdf, ConductorIsOneSided) {
 
 // ------------------------------------------------------------------------------- white furnace
 
-// Directional albedo ∫ f |cos θo| dωo as the mean sample weight (stratified over a 2D grid and
-// u1), with the radiance-mode 1/η² of refraction undone (η_ti² per transmitted sample) so that it
-// counts energy: it is ≤ 1, and 1 − albedo is the energy the single-scatter model loses.
-struct Albedo {
-  SampledSpectrum total, reflected;
-};
-Albedo albedo(const Bsdf& b, Vec3 wi, int n = 256, float u_lambda = 0.5f) {
-  Albedo a;
-  std::mt19937_64 rng(11);
-  std::uniform_real_distribution<float> U(0.0f, 1.0f);
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) {
-      SampledWavelengths w = SampledWavelengths::sample(u_lambda);
-      const Vec2 u((i + U(rng)) / n, (j + U(rng)) / n);
-      const auto s = b.sample(kSi, wi, U(rng), u, w);
-      if (!s) continue;
-      const bool refl = s->lobe == kBsdfGlossyReflection;
-      const SampledSpectrum e = s->weight * (refl ? 1.0f : s->eta * s->eta);
-      a.total += e;
-      if (refl) a.reflected += e;
-    }
-  a.total *= 1.0f / (n * n);
-  a.reflected *= 1.0f / (n * n);
-  return a;
+// The directional albedo (test::albedo) at the wavelengths of u_lambda = 0.5: it is ≤ 1, and
+// 1 − albedo is the energy the single-scatter model loses.
+Albedo albedo(const Bsdf& b, Vec3 wi, int n = 256) {
+  return test::albedo(b, wi, SampledWavelengths::sample(0.5f), n);
 }
 
 TEST(Furnace, MirrorMicrofacetLossGrowsWithRoughness) {
@@ -346,13 +327,7 @@ TEST(Furnace, RoughSpheresUnderConstantSky) {
       false, 100);
   std::printf("rough mirror sphere: centre/sky %.4f (albedo at 8 deg %.4f); rough glass sphere: centre/sky %.4f\n",
               metal.centre.y / metal.corners.y, e, glass.centre.y / glass.corners.y);
-  for (int c = 0; c < 3; ++c) {
-    EXPECT_NEAR(metal.centre[c] / metal.corners[c], e, 0.02) << "channel " << c;
-    EXPECT_LT(glass.centre[c], glass.corners[c] * 1.02f) << "channel " << c;
-    EXPECT_GT(glass.centre[c], glass.corners[c] * 0.8f) << "channel " << c;
-  }
-  EXPECT_EQ(metal.invalid_samples, 0);
-  EXPECT_EQ(glass.invalid_samples, 0);
+  test::expect_rough_spheres_furnace(metal, e, glass);
 }
 
 // ---------------------------------------------------------------------------------- dispersion

@@ -28,6 +28,7 @@ using test::bsdf_from;
 using test::direction_at;
 using test::Lobes;
 using test::lobes;
+using test::sphere_scene_with;
 
 std::string film_xml(const std::string& thickness, const std::string& film_ior, const std::string& inner,
                      const std::string& extra = "") {
@@ -325,14 +326,6 @@ TEST(ThinFilmFurnace, AbsorbingBubbleIsVisible) {
 
 // ------------------------------------------------------------------------------ builder errors
 
-std::string scene_with(const std::string& bsdf_xml) {
-  return "<scene version=\"3.0.0\">\n"
-         "<sensor type=\"perspective\"><film type=\"hdrfilm\"><integer name=\"width\" value=\"4\"/>"
-         "<integer name=\"height\" value=\"4\"/></film></sensor>\n"
-         "<shape type=\"sphere\">\n" +
-         bsdf_xml + "\n</shape></scene>";
-}
-
 TEST(ThinFilmBuilder, ErrorsNameFileLineAndParameter) {
   const std::string glass = R"(<bsdf type="dielectric"/>)";
   struct Case {
@@ -357,15 +350,15 @@ TEST(ThinFilmBuilder, ErrorsNameFileLineAndParameter) {
        "thikness"},
   };
   for (const Case& c : cases) {
-    const std::string e = test::build_error(scene_with(c.bsdf));
+    const std::string e = test::build_error(sphere_scene_with(c.bsdf));
     EXPECT_NE(e.find("bad.xml:"), std::string::npos) << c.bsdf << "\n -> " << e;
     EXPECT_NE(e.find(c.must_contain), std::string::npos) << c.bsdf << "\n -> " << e;
   }
-  // The line of the parameter: the bsdf sits on line 4 of scene_with's text.
-  const std::string neg = test::build_error(scene_with(film_xml("-5", "1.33", glass)));
+  // The line of the parameter: the bsdf sits on line 4 of sphere_scene_with's text.
+  const std::string neg = test::build_error(sphere_scene_with(film_xml("-5", "1.33", glass)));
   EXPECT_NE(neg.find("bad.xml:4"), std::string::npos) << neg;
-  EXPECT_EQ(test::build_error(scene_with(film_xml("100", "1.33", glass))), "(no error)");
-  EXPECT_EQ(test::build_error(scene_with(film_xml("100", "1.33", R"(<bsdf type="conductor"><string name="material" value="Au"/></bsdf>)"))),
+  EXPECT_EQ(test::build_error(sphere_scene_with(film_xml("100", "1.33", glass))), "(no error)");
+  EXPECT_EQ(test::build_error(sphere_scene_with(film_xml("100", "1.33", R"(<bsdf type="conductor"><string name="material" value="Au"/></bsdf>)"))),
             "(no error)");
   EXPECT_NE(supported_plugins("bsdf").find("thinfilm"), std::string::npos);
 }
