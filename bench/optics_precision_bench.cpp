@@ -9,11 +9,11 @@
 #include <cmath>
 #include <complex>
 #include <cstdio>
-#include <ctime>
 #include <random>
 #include <string>
 #include <vector>
 
+#include "bench_timing.h"
 #include "spectra/complex_fresnel.h"
 #include "spectra/fresnel.h"
 #include "spectra/multilayer.h"
@@ -138,13 +138,7 @@ void precision() {
   std::printf("non-finite results: %d\n\n", nonfinite);
 }
 
-// This thread's CPU time: the machine is shared by several users, and wall-clock time would
-// count the slices in which other processes ran.
-double thread_ns() {
-  timespec t;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return 1e9 * double(t.tv_sec) + double(t.tv_nsec);
-}
+using spectra::bench::thread_ns;
 
 // ns of thread CPU time per call: the fastest of 9 passes over `n` inputs in each of 3 rounds
 // (the rows are timed in turn, round after round, so that a disturbance hits all rows alike), and
@@ -205,6 +199,27 @@ void cost() {
   }
 }
 
+// One call of airy_film_lanes, as the renderer makes it: four hero wavelengths 117.5 nm apart
+// from `wavelength_nm`, a film over glass (n = 1.5) in air whose index n + ik grows by
+// film_n_step a wavelength (a dispersive film when > 0). Filling the input is part of the cost.
+// Returns R_s of lanes 0 and 2 plus R_p of lanes 1 and 3, for the sink.
+float lanes_R(double cos_theta_i, double film_n, double film_n_step, double film_k,
+              double thickness_nm, double wavelength_nm) {
+  AiryFilmLanesInput in;
+  for (int w = 0; w < 4; ++w) {
+    in.cos_theta_i[w] = cos_theta_i;
+    in.eta_ambient[w] = 1.0;
+    in.film_n[w] = film_n + film_n_step * w;
+    in.film_k[w] = film_k;
+    in.thickness_nm[w] = thickness_nm;
+    in.substrate_n[w] = 1.5;
+    in.substrate_k[w] = 0.0;
+    in.wavelength_nm[w] = wavelength_nm + 117.5 * w;
+  }
+  const PolarizedRTLanes f = airy_film_lanes(in);
+  return float(f.R_s[0] + f.R_p[1] + f.R_s[2] + f.R_p[3]);
+}
+
 void cost_round(int n, const std::vector<float>& cosines, const std::vector<float>& thickness,
                 const std::vector<float>& lambda, const std::vector<float>& film_n) {
   time_it("fresnel_dielectric float (plain dielectric)", n,
@@ -244,34 +259,10 @@ void cost_round(int n, const std::vector<float>& cosines, const std::vector<floa
   // The renderer's path since the SIMD work: all four hero wavelengths (here each with its own
   // film index, as for a dispersive film) in one call.
   time_it("airy_film_lanes: 4 wavelengths (any film)", n, [&](int i) {
-    AiryFilmLanesInput in;
-    for (int w = 0; w < 4; ++w) {
-      in.cos_theta_i[w] = cosines[i];
-      in.eta_ambient[w] = 1.0;
-      in.film_n[w] = film_n[i] + 0.01 * w;
-      in.film_k[w] = 0.0;
-      in.thickness_nm[w] = thickness[i];
-      in.substrate_n[w] = 1.5;
-      in.substrate_k[w] = 0.0;
-      in.wavelength_nm[w] = lambda[i] + 117.5 * w;
-    }
-    const PolarizedRTLanes f = airy_film_lanes(in);
-    return float(f.R_s[0] + f.R_p[1] + f.R_s[2] + f.R_p[3]);
+    return lanes_R(cosines[i], film_n[i], 0.01, 0.0, thickness[i], lambda[i]);
   });
   time_it("airy_film_lanes: 4 wavelengths, absorbing film", n, [&](int i) {
-    AiryFilmLanesInput in;
-    for (int w = 0; w < 4; ++w) {
-      in.cos_theta_i[w] = cosines[i];
-      in.eta_ambient[w] = 1.0;
-      in.film_n[w] = film_n[i];
-      in.film_k[w] = 0.05;
-      in.thickness_nm[w] = thickness[i];
-      in.substrate_n[w] = 1.5;
-      in.substrate_k[w] = 0.0;
-      in.wavelength_nm[w] = lambda[i] + 117.5 * w;
-    }
-    const PolarizedRTLanes f = airy_film_lanes(in);
-    return float(f.R_s[0] + f.R_p[1] + f.R_s[2] + f.R_p[3]);
+    return lanes_R(cosines[i], film_n[i], 0.0, 0.05, thickness[i], lambda[i]);
   });
   time_it("4 x airy_film float (dispersive film)", n, [&](int i) {
     float sum = 0;

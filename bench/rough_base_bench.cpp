@@ -12,35 +12,19 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <ctime>
 #include <string>
 #include <vector>
 
-#include "spectra/bsdfs/multilayer.h"
-#include "spectra/bsdfs/roughconductor.h"
-#include "spectra/bsdfs/roughdielectric.h"
-#include "spectra/bsdfs/thinfilm.h"
-#include "spectra/scene_description.h"
+#include "bench_bsdf.h"
+#include "bench_timing.h"
 #include "spectra/scene_error.h"
 
 using namespace spectra;
 
 namespace {
 
-double thread_seconds() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
-}
-
-std::unique_ptr<Bsdf> bsdf_from(const std::string& xml, std::vector<SceneDescription>& keep) {
-  keep.push_back(parse_scene_description("<scene version=\"3.0.0\">" + xml + "</scene>", "bench.xml"));
-  const SceneNode& node = *keep.back().root->children.at(0);
-  if (node.type == "thinfilm") return build_thinfilm_bsdf(node);
-  if (node.type == "multilayer") return build_multilayer_bsdf(node);
-  if (node.type == "roughconductor") return build_roughconductor_bsdf(node);
-  return build_roughdielectric_bsdf(node);
-}
+using bench::bsdf_from;
+using bench::thread_ns;
 
 struct Inputs {
   std::vector<Vec3> wi, wo;
@@ -83,7 +67,7 @@ double ns_per_call(const Bsdf& bsdf, const Inputs& in, Call call, int runs) {
   volatile float sink = 0;
   for (int r = 0; r < runs; ++r) {
     float acc = 0;
-    const double t0 = thread_seconds();
+    const double t0 = thread_ns();
     for (size_t i = 0; i < n; ++i) {
       SampledWavelengths w = SampledWavelengths::sample(in.ul[i]);
       if (call == Call::Sample) {
@@ -96,7 +80,7 @@ double ns_per_call(const Bsdf& bsdf, const Inputs& in, Call call, int runs) {
         acc += v.f_light[0] + v.pdf_light + (v.sample ? v.sample->weight[0] : 0.0f);
       }
     }
-    times.push_back((thread_seconds() - t0) * 1e9 / double(n));
+    times.push_back((thread_ns() - t0) / double(n));
     sink = sink + acc;
   }
   return *std::min_element(times.begin(), times.end());

@@ -19,17 +19,17 @@
 //   build/bench/thinfilm_bench [--scenes DIR] [--ref-spp 512] [--width 64] [-t THREADS]
 //                              [--skip-render] [--csv out/thinfilm_bench.csv]
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <ctime>
 #include <functional>
 #include <map>
 #include <string>
 #include <vector>
 
+#include "bench_bsdf.h"
+#include "bench_timing.h"
 #include "spectra/bsdfs/conductor.h"
 #include "spectra/bsdfs/dielectric.h"
 #include "spectra/bsdfs/multilayer.h"
@@ -47,29 +47,9 @@ using namespace spectra;
 
 namespace {
 
-double seconds_since(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
-std::unique_ptr<Bsdf> bsdf_from(const std::string& xml, std::vector<SceneDescription>& keep) {
-  keep.push_back(parse_scene_description("<scene version=\"3.0.0\">" + xml + "</scene>", "bench.xml"));
-  const SceneNode& node = *keep.back().root->children.at(0);
-  if (node.type == "thinfilm") return build_thinfilm_bsdf(node);
-  if (node.type == "multilayer") return build_multilayer_bsdf(node);
-  if (node.type == "conductor") return build_conductor_bsdf(node);
-  return build_dielectric_bsdf(node);
-}
-
-double thread_ns() {
-  timespec t;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return 1e9 * double(t.tv_sec) + double(t.tv_nsec);
-}
+using bench::bsdf_from;
+using bench::median;
+using bench::thread_ns;
 
 // The same inputs for every case: directions, lobe numbers and wavelength sets.
 struct SampleInputs {
