@@ -74,7 +74,7 @@ double ns_per_call(const Bsdf& bsdf, const Inputs& in, Call call, int runs) {
         const auto s = bsdf.sample(si, in.wi[i], in.u1[i], in.u2[i], w);
         if (s) acc += s->weight[0] + s->weight[3] + s->pdf;
       } else if (call == Call::Eval) {
-        acc += bsdf.eval(si, in.wi[i], in.wo[i], w)[0] + bsdf.pdf(si, in.wi[i], in.wo[i]);
+        acc += bsdf.eval(si, in.wi[i], in.wo[i], w)[0] + bsdf.pdf(si, in.wi[i], in.wo[i], w);
       } else {
         const BsdfVertex v = bsdf.eval_and_sample(si, in.wi[i], &in.wo[i], in.u1[i], in.u2[i], w);
         acc += v.f_light[0] + v.pdf_light + (v.sample ? v.sample->weight[0] : 0.0f);

@@ -81,8 +81,8 @@ std::string stack(const std::string& base) {
 
 constexpr int kSamples = 300000;
 constexpr int kPassingChi2Tests = 6 + 8 + 5;
-// pdf() evaluates the lobe probability at this wavelength set (roughdielectric.h); other sets go
-// through eval_and_sample.
+// The chi-square density at this wavelength set is pdf(); at other sets it is eval_and_sample's
+// pdf_light, so that both are tested against the sampler.
 constexpr float kPdfLambdaU = 0.125f;
 
 test::Chi2Options options_for(float alpha_min) {
@@ -98,7 +98,7 @@ test::Chi2Options options_for(float alpha_min) {
 }
 
 // The samples of `sampler` against the pdf of `density`, both at the wavelengths of u_lambda:
-// pdf() when u_lambda is the set pdf() uses, else the pdf_light of eval_and_sample.
+// pdf() when u_lambda is kPdfLambdaU, else the pdf_light of eval_and_sample.
 test::ChiSquareResult bsdf_chi2(const Bsdf& sampler, const Bsdf& density, Vec3 wi, float alpha_min,
                                 float u_lambda = kPdfLambdaU) {
   return test::chi2_test(
@@ -109,8 +109,8 @@ test::ChiSquareResult bsdf_chi2(const Bsdf& sampler, const Bsdf& density, Vec3 w
         return s->wo;
       },
       [&](Vec3 wo) {
-        if (u_lambda == kPdfLambdaU) return double(density.pdf(kSi, wi, wo));
         SampledWavelengths w = SampledWavelengths::sample(u_lambda);
+        if (u_lambda == kPdfLambdaU) return double(density.pdf(kSi, wi, wo, w));
         return double(density.eval_and_sample(kSi, wi, &wo, 0.5f, Vec2(0.5f, 0.5f), w).pdf_light);
       },
       kSamples, options_for(alpha_min));
@@ -243,9 +243,7 @@ TEST(CoatedRoughBsdf, SampleWeightIsEvalOverPdf) {
       const BsdfVertex v = b->eval_and_sample(kSi, wi, &s->wo, 0.5f, Vec2(0.5f, 0.5f), wv);
       EXPECT_EQ(we.secondary_terminated(), w.secondary_terminated());
       EXPECT_NEAR(v.pdf_light, s->pdf, 2e-3f * s->pdf + 1e-6f) << b->to_string();
-      // pdf() is exact at its own wavelength set unless the index is dispersive (then it uses n_d).
-      if (u_lambda == kPdfLambdaU && !w.secondary_terminated())
-        EXPECT_NEAR(b->pdf(kSi, wi, s->wo), s->pdf, 2e-3f * s->pdf + 1e-6f);
+      EXPECT_NEAR(b->pdf(kSi, wi, s->wo, w), s->pdf, 2e-3f * s->pdf + 1e-6f) << b->to_string();
       for (int i = 0; i < kNumWavelengths; ++i) {
         EXPECT_NEAR(s->weight[i], f[i] / s->pdf, 2e-3f * s->weight[i] + 1e-6f) << b->to_string();
         EXPECT_NEAR(v.f_light[i], f[i], 1e-5f * f[i] + 1e-9f);

@@ -46,7 +46,7 @@ test::ChiSquareResult chi2_of(const Bsdf& sampler, const Bsdf& density, Vec3 wi,
         if (!s) return std::nullopt;
         return s->wo;
       },
-      [&](Vec3 wo) { return double(density.pdf(kSi, wi, wo)); }, 200000, o);
+      [&](Vec3 wo) { return double(density.pdf(kSi, wi, wo, w)); }, 200000, o);
 }
 
 TEST(MorphoSampling, ChiSquareAgainstPdf) {
@@ -92,7 +92,7 @@ TEST(MorphoSampling, WeightIsEvalOverPdf) {
     const auto s = b->sample(kSi, wi, U(rng), Vec2(U(rng), U(rng)), w);
     if (!s) continue;
     const SampledSpectrum f = b->eval(kSi, wi, s->wo, w);
-    EXPECT_NEAR(s->pdf, b->pdf(kSi, wi, s->wo), 1e-4f * s->pdf);
+    EXPECT_NEAR(s->pdf, b->pdf(kSi, wi, s->wo, w), 1e-4f * s->pdf);
     for (int c = 0; c < kNumWavelengths; ++c) {
       ASSERT_TRUE(std::isfinite(s->weight[c]));
       EXPECT_NEAR(s->weight[c], f[c] / s->pdf, 1e-4f * (f[c] / s->pdf) + 1e-7f);
@@ -134,7 +134,7 @@ TEST(MorphoEval, OneSided) {
   const Vec3 up = direction_at(30, 0), down(-up.x, -up.y, -up.z);
   EXPECT_TRUE(b->eval(kSi, down, direction_at(30, 180), w).is_black());
   EXPECT_TRUE(b->eval(kSi, up, Vec3(up.x, up.y, -up.z), w).is_black());
-  EXPECT_EQ(b->pdf(kSi, down, direction_at(30, 180)), 0.0f);
+  EXPECT_EQ(b->pdf(kSi, down, direction_at(30, 180), w), 0.0f);
   EXPECT_FALSE(b->sample(kSi, down, 0.5f, Vec2(0.3f, 0.3f), w));
 }
 

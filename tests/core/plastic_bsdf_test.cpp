@@ -118,7 +118,7 @@ TEST(PlasticSampling, ChiSquareAgainstPdf) {
   for (const Bsdf* b : {defaults.get(), coloured.get()}) {
     for (double theta : angles) {
       const Vec3 wi = direction_at(theta);
-      const auto r = chi2_of(*b, [&](Vec3 wo) { return double(b->pdf(kSi, wi, wo)); }, wi, tests);
+      const auto r = chi2_of(*b, [&](Vec3 wo) { return double(b->pdf(kSi, wi, wo, SampledWavelengths::sample(0.5f))); }, wi, tests);
       std::printf("plastic chi2 %s theta_i=%g: X^2=%.1f dof=%d p=%.3g pdf integral=%.5f diffuse fraction=%.5f\n",
                   b == defaults.get() ? "default" : "coloured", theta, r.statistic, r.dof, r.p_value,
                   r.pdf_integral, r.valid_fraction);
@@ -131,7 +131,7 @@ TEST(PlasticSampling, ChiSquareControlFails) {
   // The right lobe probability but a uniform hemisphere instead of the cosine lobe.
   const auto b = make_plastic_bsdf(1.49f, constant(0.5f), nullptr, false);
   const Vec3 wi = direction_at(30);
-  const double p_diffuse = b->pdf(kSi, wi, Vec3(0, 0, 1)) * kPi;  // (1 − P_specular) cos θ/π at θ = 0
+  const double p_diffuse = b->pdf(kSi, wi, Vec3(0, 0, 1), SampledWavelengths::sample(0.5f)) * kPi;  // (1 − P_specular) cos θ/π at θ = 0
   const auto r = chi2_of(*b, [&](Vec3 wo) { return wo.z > 0 ? p_diffuse / (2 * kPi) : 0.0; }, wi, 1);
   std::printf("plastic chi2 control: X^2=%.1f dof=%d p=%.3g (%s)\n", r.statistic, r.dof, r.p_value,
               r.passed ? "passed: BAD" : "rejected, as it must be");
@@ -158,7 +158,7 @@ TEST(PlasticSampling, WeightIsEvalOverPdfAndMirrorCarriesFresnel) {
     } else {
       ++diffuse;
       const SampledSpectrum f = b->eval(kSi, wi, s->wo, w);
-      const float pdf = b->pdf(kSi, wi, s->wo);
+      const float pdf = b->pdf(kSi, wi, s->wo, w);
       EXPECT_NEAR(s->pdf, pdf, 1e-5f * pdf);
       for (int c = 0; c < kNumWavelengths; ++c) EXPECT_NEAR(s->weight[c], f[c] / pdf, 1e-4f * s->weight[c]);
     }
@@ -459,7 +459,7 @@ TEST(RoughPlasticSampling, ChiSquareAgainstPdf) {
     for (double theta : angles) {
       const Vec3 wi = direction_at(theta);
       const Bsdf& b = *bsdfs[i];
-      const auto r = rough_chi2(b, [&](Vec3 wo) { return double(b.pdf(kSi, wi, wo)); }, wi, tests);
+      const auto r = rough_chi2(b, [&](Vec3 wo) { return double(b.pdf(kSi, wi, wo, SampledWavelengths::sample(0.5f))); }, wi, tests);
       std::printf("roughplastic chi2 %s theta_i=%g: X^2=%.1f dof=%d p=%.3g pdf integral=%.5f valid=%.5f\n",
                   b.to_string().c_str(), theta, r.statistic, r.dof, r.p_value, r.pdf_integral, r.valid_fraction);
       EXPECT_TRUE(r.passed) << r.report;
@@ -474,7 +474,7 @@ TEST(RoughPlasticSampling, ChiSquareControlsFail) {
   const auto sampler = roughplastic(kBeckmann, 0.1f), wrong_alpha = roughplastic(kBeckmann, 0.15f);
   const auto ggx_pdf = roughplastic(kGgx, 0.1f);
   for (const Bsdf* wrong : {wrong_alpha.get(), ggx_pdf.get()}) {
-    const auto r = rough_chi2(*sampler, [&](Vec3 wo) { return double(wrong->pdf(kSi, wi, wo)); }, wi, 1);
+    const auto r = rough_chi2(*sampler, [&](Vec3 wo) { return double(wrong->pdf(kSi, wi, wo, SampledWavelengths::sample(0.5f))); }, wi, 1);
     std::printf("roughplastic chi2 control (pdf of %s): X^2=%.1f dof=%d p=%.3g (%s)\n", wrong->to_string().c_str(),
                 r.statistic, r.dof, r.p_value, r.passed ? "passed: BAD" : "rejected, as it must be");
     EXPECT_FALSE(r.passed);
@@ -500,7 +500,7 @@ TEST(RoughPlasticEval, ReciprocalAndWeightIsEvalOverPdf) {
       if (!s) continue;
       ++samples;
       const SampledSpectrum f = b->eval(kSi, a, s->wo, w);
-      EXPECT_NEAR(s->pdf, b->pdf(kSi, a, s->wo), 1e-4f * s->pdf);
+      EXPECT_NEAR(s->pdf, b->pdf(kSi, a, s->wo, w), 1e-4f * s->pdf);
       for (int k = 0; k < kNumWavelengths; ++k) EXPECT_NEAR(s->weight[k], f[k] / s->pdf, 1e-4f * s->weight[k]);
     }
     std::printf("roughplastic %s reciprocity: worst relative difference %.2e; %d samples\n", name_of(type), worst,

@@ -66,7 +66,7 @@ test::ChiSquareResult bsdf_chi2(const Bsdf& sampler, const Bsdf& density, Vec3 w
         if (!s) return std::nullopt;
         return s->wo;
       },
-      [&](Vec3 wo) { return double(density.pdf(kSi, wi, wo)); }, kSamples, options_for(alpha_min));
+      [&](Vec3 wo) { return double(density.pdf(kSi, wi, wo, SampledWavelengths::sample(0.37f))); }, kSamples, options_for(alpha_min));
 }
 
 struct Roughness {
@@ -120,7 +120,8 @@ TEST(RoughChi2, DielectricReflectionAndTransmissionFollowPdf) {
 
 TEST(RoughChi2, DispersiveGlassFollowsTheHeroWavelengthPdf) {
   // With a dispersive index the direction depends on the hero wavelength; the pdf of that
-  // wavelength comes from eval_and_sample (pdf() has no wavelengths).
+  // wavelength comes from eval_and_sample (pdf() of the same wavelengths in
+  // bsdf_pdf_wavelengths_test).
   const auto b = make_roughdielectric_bsdf(MicrofacetDistribution(0.3f, 0.3f), make_named_glass("sf11"), make_constant(1.0),
                                            nullptr, nullptr);
   const Vec3 wi = direction_at(35.0);
@@ -180,7 +181,7 @@ TEST(RoughBsdf, SampleWeightIsEvalOverPdf) {
       if (!s) continue;
       ASSERT_TRUE(s->weight.is_finite() && std::isfinite(s->pdf) && s->pdf > 0);
       const SampledSpectrum f = c.bsdf->eval(kSi, wi, s->wo, w);
-      const float pdf = c.bsdf->pdf(kSi, wi, s->wo);
+      const float pdf = c.bsdf->pdf(kSi, wi, s->wo, w);
       ASSERT_GT(pdf, 0.0f);
       EXPECT_NEAR(pdf, s->pdf, 2e-3f * s->pdf + 1e-6f);
       for (int i = 0; i < kNumWavelengths; ++i)
@@ -201,7 +202,7 @@ TEST(RoughBsdf, ConductorIsOneSided) {
   EXPECT_FALSE(b->sample(kSi, direction_at(30, 0, true), 0.5f, Vec2(0.3f, 0.6f), w));
   EXPECT_TRUE(b->eval(kSi, direction_at(30, 0, true), direction_at(30, 180, true), w).is_black());
   EXPECT_TRUE(b->eval(kSi, direction_at(30), direction_at(30, 180, true), w).is_black());
-  EXPECT_EQ(b->pdf(kSi, direction_at(30), direction_at(30, 180, true)), 0.0f);
+  EXPECT_EQ(b->pdf(kSi, direction_at(30), direction_at(30, 180, true), w), 0.0f);
 }
 
 // ------------------------------------------------------------------------------- white furnace
@@ -355,7 +356,7 @@ TEST(RoughDielectric, DispersiveGlassTerminatesAndUsesTheHeroIndex) {
       }
       SampledWavelengths wv = SampledWavelengths::sample(u);
       const BsdfVertex v = b->eval_and_sample(kSi, wi, &wo, 0.7f, Vec2(0.3f, 0.4f), wv);
-      EXPECT_NEAR(v.pdf_light, same->pdf(kSi, wi, wo), 1e-5f * v.pdf_light);
+      EXPECT_NEAR(v.pdf_light, same->pdf(kSi, wi, wo, wc), 1e-5f * v.pdf_light);
     }
     SampledWavelengths ws = SampledWavelengths::sample(u);
     const auto s = b->sample(kSi, wi, 0.9f, Vec2(0.3f, 0.6f), ws);

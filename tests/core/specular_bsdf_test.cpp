@@ -71,7 +71,7 @@ TEST(Conductor, NoneIsAPerfectMirror) {
     EXPECT_FLOAT_EQ(s->wo.x, -wi.x);
     EXPECT_FLOAT_EQ(s->wo.y, -wi.y);
     EXPECT_FLOAT_EQ(s->wo.z, wi.z);
-    EXPECT_EQ(bsdf->pdf(kSi, wi, s->wo), 0.0f);
+    EXPECT_EQ(bsdf->pdf(kSi, wi, s->wo, w), 0.0f);
     EXPECT_TRUE(bsdf->eval(kSi, wi, s->wo, w).is_black());
   }
   SampledWavelengths w = SampledWavelengths::sample(0.42f);

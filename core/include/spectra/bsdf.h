@@ -49,7 +49,11 @@ class Bsdf {
   virtual unsigned flags() const = 0;
   virtual SampledSpectrum eval(const SurfaceInteraction& si, Vec3 wi, Vec3 wo,
                                SampledWavelengths& w) const = 0;
-  virtual float pdf(const SurfaceInteraction& si, Vec3 wi, Vec3 wo) const = 0;
+  // The pdf with which sample() at these wavelengths returns wo. Some samplers depend on the
+  // wavelengths (a dispersive interface refracts about the hero wavelength's index; a coating
+  // chooses its lobe from R(λ), T(λ)): `w` must be the path's, before or after sample() changed
+  // it, so that MIS weights of a light sample match the pdf a BSDF sample would have had.
+  virtual float pdf(const SurfaceInteraction& si, Vec3 wi, Vec3 wo, const SampledWavelengths& w) const = 0;
   // u1 chooses a lobe, u2 the direction. `w` may be changed (dispersion terminates secondary
   // wavelengths).
   virtual std::optional<BsdfSample> sample(const SurfaceInteraction& si, Vec3 wi, float u1,
@@ -61,7 +65,7 @@ class Bsdf {
     BsdfVertex v;
     if (wo_light) {
       v.f_light = eval(si, wi, *wo_light, w);
-      if (!v.f_light.is_black()) v.pdf_light = pdf(si, wi, *wo_light);
+      if (!v.f_light.is_black()) v.pdf_light = pdf(si, wi, *wo_light, w);
     }
     v.sample = sample(si, wi, u1, u2, w);
     return v;

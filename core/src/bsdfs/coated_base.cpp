@@ -25,7 +25,7 @@ class ThinWalledBsdf final : public Bsdf {
 
   // Delta lobes have no density with respect to solid angle.
   SampledSpectrum eval(const SurfaceInteraction&, Vec3, Vec3, SampledWavelengths&) const override { return {}; }
-  float pdf(const SurfaceInteraction&, Vec3, Vec3) const override { return 0.0f; }
+  float pdf(const SurfaceInteraction&, Vec3, Vec3, const SampledWavelengths&) const override { return 0.0f; }
 
   std::optional<BsdfSample> sample(const SurfaceInteraction& si, Vec3 wi, float u1, Vec2,
                                    SampledWavelengths& w) const override {

@@ -59,7 +59,7 @@ class ConductorBsdf final : public Bsdf {
 
   // A delta lobe has no density with respect to solid angle.
   SampledSpectrum eval(const SurfaceInteraction&, Vec3, Vec3, SampledWavelengths&) const override { return {}; }
-  float pdf(const SurfaceInteraction&, Vec3, Vec3) const override { return 0.0f; }
+  float pdf(const SurfaceInteraction&, Vec3, Vec3, const SampledWavelengths&) const override { return 0.0f; }
 
   std::optional<BsdfSample> sample(const SurfaceInteraction& si, Vec3 wi, float, Vec2,
                                    SampledWavelengths& w) const override {

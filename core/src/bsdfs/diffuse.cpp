@@ -18,7 +18,7 @@ class DiffuseBsdf final : public OnePassBsdf {
     return reflectance_->eval(si, w) * (kInvPi * cos_theta(wo));
   }
 
-  float pdf(const SurfaceInteraction&, Vec3 wi, Vec3 wo) const override {
+  float pdf(const SurfaceInteraction&, Vec3 wi, Vec3 wo, const SampledWavelengths&) const override {
     if (cos_theta(wi) <= 0 || cos_theta(wo) <= 0) return 0.0f;
     return warp::square_to_cosine_hemisphere_pdf(wo);
   }

@@ -147,7 +147,7 @@ class MorphoBsdf final : public OnePassBsdf {
     return eval_with(wi, wo, w, stack_.transmittance(cos_theta(wi), w), pigment_->sample(w));
   }
 
-  float pdf(const SurfaceInteraction&, Vec3 wi, Vec3 wo) const override {
+  float pdf(const SurfaceInteraction&, Vec3 wi, Vec3 wo, const SampledWavelengths&) const override {
     if (!(cos_theta(wi) > 0) || !(cos_theta(wo) > 0)) return 0.0f;
     return pdf_of(wi, wo);
   }

@@ -33,7 +33,7 @@ class PlasticBsdf final : public OnePassBsdf {
     return diffuse_value(diffuse_->eval(si, w), fresnel(cos_theta(wi)), wo);
   }
 
-  float pdf(const SurfaceInteraction& si, Vec3 wi, Vec3 wo) const override {
+  float pdf(const SurfaceInteraction& si, Vec3 wi, Vec3 wo, const SampledWavelengths&) const override {
     if (!(cos_theta(wi) > 0) || !(cos_theta(wo) > 0)) return 0.0f;
     return (1.0f - specular_probability(si, fresnel(cos_theta(wi)))) *
            warp::square_to_cosine_hemisphere_pdf(wo);

@@ -27,7 +27,7 @@ class RoughConductorBsdf final : public Bsdf {
   SampledSpectrum eval(const SurfaceInteraction& si, Vec3 wi, Vec3 wo, SampledWavelengths& w) const override {
     return eval_with(wi, wo, Spectra(*this, si, w));
   }
-  float pdf(const SurfaceInteraction&, Vec3 wi, Vec3 wo) const override {
+  float pdf(const SurfaceInteraction&, Vec3 wi, Vec3 wo, const SampledWavelengths&) const override {
     if (!(wi.z > 0) || !(wo.z > 0)) return 0.0f;
     const Vec3 h = half_vector(wi, wo);
     const float wo_h = dot(wo, h);
@@ -45,7 +45,7 @@ class RoughConductorBsdf final : public Bsdf {
     BsdfVertex v;
     if (wo_light) {
       v.f_light = eval_with(wi, *wo_light, s);
-      if (!v.f_light.is_black()) v.pdf_light = pdf(si, wi, *wo_light);
+      if (!v.f_light.is_black()) v.pdf_light = pdf(si, wi, *wo_light, w);
     }
     v.sample = sample_with(wi, u2, s);
     return v;

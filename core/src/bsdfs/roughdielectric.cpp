@@ -14,11 +14,6 @@ namespace spectra {
 
 namespace {
 
-// The wavelength at which pdf() (which has no wavelengths) evaluates a dispersive interface: the
-// sodium D line. Any fixed choice is only approximate there, and only matters to integrators that
-// combine pdf() with a BSDF sample (the direct integrator's MIS weights).
-constexpr float kPdfWavelengthNm = 589.3f;
-
 Vec3 reflect(Vec3 wi, Vec3 m) { return m * (2.0f * dot(wi, m)) - wi; }
 
 // f |cos θo| and pdf of one (wi, wo) pair, without the specular factors.
@@ -69,9 +64,8 @@ class RoughDielectricBsdf final : public Bsdf {
         transmittance_(std::move(t)), coating_(std::move(coating)),
         dispersive_(int_->dispersive() || ext_->dispersive()) {
     // Any wavelength will do for a constant index; 550 nm is inside every validated range.
-    constant_eta_ = relative_eta(dispersive_ ? kPdfWavelengthNm : 550.0f);
+    if (!dispersive_) constant_eta_ = relative_eta(550.0f);
     if (!int_->dispersive()) constant_int_ = float(int_->eta(550.0));
-    if (dispersive_) pdf_wavelengths_.terminate_secondary();
   }
   unsigned flags() const override { return kBsdfGlossyReflection | kBsdfGlossyTransmission; }
 
@@ -84,9 +78,13 @@ class RoughDielectricBsdf final : public Bsdf {
     const Lobe l = evaluate(wi, wo, eta);
     return with_factors(l.f_cos, l.reflect, w);
   }
-  float pdf(const SurfaceInteraction& si, Vec3 wi, Vec3 wo) const override {
-    if (coating_) return evaluate_coated(si, wi, wo, constant_eta_, pdf_wavelengths_).pdf;
-    return evaluate(wi, wo, constant_eta_).pdf;
+  // The wavelengths as sample() sees them: a dispersive index keeps only the hero wavelength (its
+  // index, and under a coating the lobe choice of the hero alone).
+  float pdf(const SurfaceInteraction& si, Vec3 wi, Vec3 wo, const SampledWavelengths& w) const override {
+    SampledWavelengths ws = w;
+    const float eta = eta_for(ws);
+    if (coating_) return evaluate_coated(si, wi, wo, eta, ws).pdf;
+    return evaluate(wi, wo, eta).pdf;
   }
   std::optional<BsdfSample> sample(const SurfaceInteraction& si, Vec3 wi, float u1, Vec2 u2,
                                    SampledWavelengths& w) const override {
@@ -318,13 +316,8 @@ class RoughDielectricBsdf final : public Bsdf {
   std::shared_ptr<Spectrum> reflectance_, transmittance_;
   std::shared_ptr<const FresnelTerm> coating_;  // null: the bare interface
   bool dispersive_;
-  float constant_eta_ = 1.0f;  // for a dispersive index: the one at kPdfWavelengthNm, for pdf()
+  float constant_eta_ = 1.0f;  // int/ext when neither index is dispersive
   float constant_int_ = 1.0f;  // int_ior when it is not dispersive (the coating's substrate)
-  // pdf() has no wavelengths, but under a coating the lobe probability depends on them: pdf()
-  // uses this fixed set, the midpoints of the four strata of the visible pdf (435, 514, 579 and
-  // 671 nm), only the hero when the index is dispersive. The path integrator takes the pdf of the
-  // path's own wavelengths from eval_and_sample and BsdfSample::pdf, which are exact.
-  SampledWavelengths pdf_wavelengths_ = SampledWavelengths::sample(0.125f);
 };
 
 }  // namespace

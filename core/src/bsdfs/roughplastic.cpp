@@ -92,7 +92,7 @@ class RoughPlasticBsdf final : public OnePassBsdf {
     return eval_with(si, wi, wo, diffuse_->eval(si, w), specular_value(si, w));
   }
 
-  float pdf(const SurfaceInteraction& si, Vec3 wi, Vec3 wo) const override {
+  float pdf(const SurfaceInteraction& si, Vec3 wi, Vec3 wo, const SampledWavelengths&) const override {
     if (!(cos_theta(wi) > 0) || !(cos_theta(wo) > 0)) return 0.0f;
     const float p_glossy = glossy_probability(si, wi);
     if (!(p_glossy >= 0)) return 0.0f;

@@ -30,7 +30,7 @@ class ThinDielectricBsdf final : public Bsdf {
   unsigned flags() const override { return kBsdfDeltaReflection | kBsdfDeltaTransmission; }
 
   SampledSpectrum eval(const SurfaceInteraction&, Vec3, Vec3, SampledWavelengths&) const override { return {}; }
-  float pdf(const SurfaceInteraction&, Vec3, Vec3) const override { return 0.0f; }
+  float pdf(const SurfaceInteraction&, Vec3, Vec3, const SampledWavelengths&) const override { return 0.0f; }
 
   std::optional<BsdfSample> sample(const SurfaceInteraction&, Vec3 wi, float u1, Vec2,
                                    SampledWavelengths& w) const override {

@@ -17,9 +17,9 @@ class TwosidedBsdf final : public Bsdf {
     if (cos_theta(wi) > 0) return front_->eval(si, wi, wo, w);
     return back_->eval(si, flip_z(wi), flip_z(wo), w);
   }
-  float pdf(const SurfaceInteraction& si, Vec3 wi, Vec3 wo) const override {
-    if (cos_theta(wi) > 0) return front_->pdf(si, wi, wo);
-    return back_->pdf(si, flip_z(wi), flip_z(wo));
+  float pdf(const SurfaceInteraction& si, Vec3 wi, Vec3 wo, const SampledWavelengths& w) const override {
+    if (cos_theta(wi) > 0) return front_->pdf(si, wi, wo, w);
+    return back_->pdf(si, flip_z(wi), flip_z(wo), w);
   }
   std::optional<BsdfSample> sample(const SurfaceInteraction& si, Vec3 wi, float u1, Vec2 u2,
                                    SampledWavelengths& w) const override {

@@ -45,7 +45,7 @@ class DirectIntegrator final : public Integrator {
       if (scene.occluded(shadow_ray(*si, ls->sample))) continue;
       const float weight = ls->sample.is_delta
                                ? 1.0f
-                               : power_heuristic(ne * ls->pdf, nb * bsdf.pdf(*si, wi, wo));
+                               : power_heuristic(ne * ls->pdf, nb * bsdf.pdf(*si, wi, wo, w));
       L += f * ls->sample.radiance * (weight / (ls->pdf * ne));
     }
 

@@ -33,9 +33,8 @@
 //
 // Dispersion (our extension, as `dielectric`): a wavelength-dependent index bends each wavelength
 // differently, so eval and sample terminate the secondary hero wavelengths and use the hero
-// wavelength's index; the secondary channels are 0. pdf() has no wavelengths, so for a
-// dispersive index it uses the index at 589.3 nm (n_d); the path integrator's MIS takes the pdf
-// of the hero wavelength from eval_and_sample, which is exact.
+// wavelength's index; the secondary channels are 0. pdf() takes the path's wavelengths and uses
+// the hero wavelength's index too, so a sample's pdf and pdf() of its direction agree.
 //
 // Under a coating (the base of a `thinfilm` or `multilayer`; fresnel_term.h) the coating's R(λ)
 // and T(λ) at the microfacet's signed angle wi·h (the stack reversed from inside) replace F and
@@ -43,10 +42,9 @@
 // ext_ior (an ext_ior on the base is an error naming it). Half vectors, D, G and the Jacobians
 // stay the bare interface's (n sin θ is conserved through parallel layers). Reflection or
 // refraction at the sampled microfacet is chosen with reflect_probability of the path's
-// wavelengths instead of F, and pdf() uses the same choice with its F replaced by P_r; R + T ≤ 1
-// per microfacet, the rest is absorbed in the layers. P_r depends on the wavelengths, which pdf()
-// does not have: it uses a fixed set (435, 514, 579, 671 nm), exact in eval_and_sample
-// and in a sample's pdf. A dispersive substrate or ambient terminates the secondary wavelengths
+// wavelengths instead of F, and pdf() uses the same choice with its F replaced by P_r of the
+// wavelengths it is given; R + T ≤ 1 per microfacet, the rest is absorbed in the layers. A
+// dispersive substrate or ambient terminates the secondary wavelengths
 // at every call, as the bare interface does (the refracted half vector depends on λ).
 //
 // | parameter              | type                 | default        | meaning                         |
