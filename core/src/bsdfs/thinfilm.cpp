@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <sstream>
 #include <stdexcept>
 
 #include "bsdfs/coated_base.h"
 #include "bsdfs/ior_parameter.h"
+#include "optics/lanes.h"
 #include "spectra/scene_error.h"
 #include "spectra/spectrum_property.h"
 #include "spectra/texture.h"
@@ -20,59 +22,67 @@ namespace {
 // coherence length of sunlight anyway and shows no colour.
 constexpr float kMaxThicknessNm = 20000.0f;
 
+using F4 = float __attribute__((vector_size(16)));
+
+// Four floats to four doubles (one vcvtps2pd with AVX): exact, as float to double always is.
+static_assert(sizeof(SampledSpectrum) == sizeof(F4), "SampledSpectrum is four packed floats");
+lanes::D4 widen(const SampledSpectrum& s) {
+#ifdef __AVX__
+  // The intrinsic keeps it one instruction; GCC's generic lowering of the conversion below
+  // splits it in two halves for Zen 1.
+  return lanes::D4(_mm256_cvtps_pd(_mm_loadu_ps(reinterpret_cast<const float*>(&s))));
+#else
+  F4 v;
+  std::memcpy(&v, &s, sizeof v);
+  return __builtin_convertvector(v, lanes::D4);
+#endif
+}
+
+SampledSpectrum wavelengths(const SampledWavelengths& w) {
+  SampledSpectrum s;
+  for (int i = 0; i < kNumWavelengths; ++i) s[i] = w.lambda_nm(i);
+  return s;
+}
+
+// The index at each hero wavelength, rounded to float.
+SampledSpectrum sample_eta(const IorSpectrum& ior, const SampledWavelengths& w) {
+  SampledSpectrum s;
+  for (int i = 0; i < kNumWavelengths; ++i) s[i] = float(ior.eta(w.lambda_nm(i)));
+  return s;
+}
+
 class ThinFilmTerm final : public FresnelTerm {
  public:
   ThinFilmTerm(std::shared_ptr<const IorSpectrum> ext, std::shared_ptr<const IorSpectrum> film,
                std::shared_ptr<Spectrum> film_k, float thickness_nm, std::shared_ptr<const Texture> thickness)
       : ext_(std::move(ext)), film_(std::move(film)), film_k_(std::move(film_k)), thickness_nm_(thickness_nm),
         thickness_(std::move(thickness)) {
-    if (!ext_->dispersive()) constant_ext_ = float(ext_->eta(550.0));
-    if (!film_->dispersive()) constant_film_ = float(film_->eta(550.0));
+    ext_dispersive_ = ext_->dispersive();
+    film_dispersive_ = film_->dispersive();
+    if (!ext_dispersive_) constant_ext_ = float(ext_->eta(550.0));
+    if (!film_dispersive_) constant_film_ = float(film_->eta(550.0));
+    constant_ext_d_ = constant_ext_;
+    constant_film_d_ = constant_film_;
+    thickness_nm_d_ = thickness_nm_;
     // make_thin_film_term checked k ≥ 0 over 360-830 nm, so a maximum of 0 is k = 0 everywhere
     // (the common, lossless film): no spectrum lookup per sample.
     film_k_zero_ = film_k_->max_value() == 0.0f;
+    constant_ = !ext_dispersive_ && !film_dispersive_ && film_k_zero_ && !thickness_;
   }
 
   std::shared_ptr<const IorSpectrum> ambient_ior() const override { return ext_; }
 
-  FresnelRT eval(float cos_theta_i, const SampledSpectrum& n_substrate, const SampledSpectrum& k_substrate,
-                 const SampledWavelengths& w, const SurfaceInteraction& si) const override {
-    // The texture's bounds were checked against [0, 20000] nm when the scene was built; the
-    // clamp only keeps a NaN from a broken texture out of the optics.
-    const double d = thickness_ ? std::clamp(thickness_->eval_float(si), 0.0f, kMaxThicknessNm) : thickness_nm_;
-    const SampledSpectrum k_film = film_k_zero_ ? SampledSpectrum(0.0f) : film_k_->sample(w);
-    SampledSpectrum n_ext(constant_ext_), n_film(constant_film_);
-    if (ext_->dispersive())
-      for (int i = 0; i < kNumWavelengths; ++i) n_ext[i] = float(ext_->eta(w.lambda_nm(i)));
-    if (film_->dispersive())
-      for (int i = 0; i < kNumWavelengths; ++i) n_film[i] = float(film_->eta(w.lambda_nm(i)));
-    // Seen from inside a dielectric substrate the stack reverses: substrate | film | exterior.
-    const bool from_substrate = cos_theta_i < 0;
-    const SampledSpectrum& n_ambient = from_substrate ? n_substrate : n_ext;
-    const SampledSpectrum& n_far = from_substrate ? n_ext : n_substrate;
-    const SampledSpectrum k_far = from_substrate ? SampledSpectrum(0.0f) : k_substrate;
-    // All four hero wavelengths in one four-lane evaluation (airy_film_lanes, in double:
-    // thin_film.h gives the precision and cost). Each array is filled by one loop, which the
-    // compiler turns into one conversion and one store, so that the four-wide loads of
-    // airy_film_lanes read them straight from the store buffer.
-    const double cos_i = std::fabs(double(cos_theta_i));
-    AiryFilmLanesInput in;
-    for (int i = 0; i < kNumWavelengths; ++i) in.cos_theta_i[i] = cos_i;
-    for (int i = 0; i < kNumWavelengths; ++i) in.eta_ambient[i] = n_ambient[i];
-    for (int i = 0; i < kNumWavelengths; ++i) in.film_n[i] = n_film[i];
-    for (int i = 0; i < kNumWavelengths; ++i) in.film_k[i] = k_film[i];
-    for (int i = 0; i < kNumWavelengths; ++i) in.thickness_nm[i] = d;
-    for (int i = 0; i < kNumWavelengths; ++i) in.substrate_n[i] = n_far[i];
-    for (int i = 0; i < kNumWavelengths; ++i) in.substrate_k[i] = k_far[i];
-    for (int i = 0; i < kNumWavelengths; ++i) in.wavelength_nm[i] = w.lambda_nm(i);
-    const PolarizedRTLanes f = airy_film_lanes(in);
-    FresnelRT out;
-    for (int i = 0; i < kNumWavelengths; ++i) {
-      const float R = float(0.5 * (f.R_s[i] + f.R_p[i])), T = float(0.5 * (f.T_s[i] + f.T_p[i]));
-      out.R[i] = std::clamp(R, 0.0f, 1.0f);
-      out.T[i] = std::clamp(T, 0.0f, 1.0f - out.R[i]);
-    }
-    return out;
+  // noinline: it is only ever called through the virtual table, and it keeps GCC from splitting
+  // the fast path below into a second function behind one more call.
+  __attribute__((noinline)) FresnelRT eval(float cos_theta_i, const SampledSpectrum& n_substrate,
+                                           const SampledSpectrum& k_substrate, const SampledWavelengths& w,
+                                           const SurfaceInteraction& si) const override {
+    // The common film (constant indices, lossless, a plain thickness) makes no call but the
+    // optics: the frame of this function then holds only the lane inputs.
+    if (__builtin_expect(!constant_, 0)) return eval_general(cos_theta_i, n_substrate, k_substrate, w, si);
+    using lanes::broadcast;
+    return eval_lanes(cos_theta_i, n_substrate, k_substrate, w, broadcast(constant_ext_d_),
+                      broadcast(constant_film_d_), broadcast(0.0), thickness_nm_d_);
   }
 
   std::string to_string() const override {
@@ -88,12 +98,79 @@ class ThinFilmTerm final : public FresnelTerm {
   }
 
  private:
+  __attribute__((noinline)) FresnelRT eval_general(float cos_theta_i, const SampledSpectrum& n_substrate,
+                                                   const SampledSpectrum& k_substrate, const SampledWavelengths& w,
+                                                   const SurfaceInteraction& si) const {
+    using lanes::broadcast;
+    using lanes::D4;
+    // The texture's bounds were checked against [0, 20000] nm when the scene was built; the
+    // clamp only keeps a NaN from a broken texture out of the optics.
+    const double d = thickness_ ? std::clamp(thickness_->eval_float(si), 0.0f, kMaxThicknessNm) : thickness_nm_;
+    // A non-dispersive index is the same float at every wavelength, widened once at
+    // construction; a dispersive one is rounded to float per wavelength first, as a
+    // SampledSpectrum holds it, so that both give the optics the same inputs.
+    D4 n_ext = broadcast(constant_ext_d_), n_film = broadcast(constant_film_d_);
+    if (ext_dispersive_) n_ext = widen(sample_eta(*ext_, w));
+    if (film_dispersive_) n_film = widen(sample_eta(*film_, w));
+    const D4 k_film = film_k_zero_ ? broadcast(0.0) : widen(film_k_->sample(w));
+    return eval_lanes(cos_theta_i, n_substrate, k_substrate, w, n_ext, n_film, k_film, d);
+  }
+
+  // All four hero wavelengths in one four-lane evaluation (airy_film_lanes, in double: thin_film.h
+  // gives the precision and cost). Each input array is one 4-wide store, which the 4-wide loads of
+  // airy_film_lanes read straight from the store buffer.
+  __attribute__((always_inline)) static FresnelRT eval_lanes(float cos_theta_i, const SampledSpectrum& n_substrate,
+                              const SampledSpectrum& k_substrate, const SampledWavelengths& w, lanes::D4 n_ext,
+                              lanes::D4 n_film, lanes::D4 k_film, double thickness_nm) {
+    using lanes::broadcast;
+    using lanes::load;
+    using lanes::store;
+    // Seen from inside a dielectric substrate the stack reverses: substrate | film | exterior.
+    const lanes::D4 n_sub = widen(n_substrate);
+    const bool from_substrate = cos_theta_i < 0;
+    AiryFilmLanesInput in;
+    store(in.cos_theta_i, broadcast(std::fabs(double(cos_theta_i))));
+    store(in.eta_ambient, from_substrate ? n_sub : n_ext);
+    store(in.film_n, n_film);
+    store(in.film_k, k_film);
+    store(in.thickness_nm, broadcast(thickness_nm));
+    store(in.substrate_n, from_substrate ? n_ext : n_sub);
+    store(in.substrate_k, from_substrate ? broadcast(0.0) : widen(k_substrate));
+    store(in.wavelength_nm, widen(wavelengths(w)));
+    const PolarizedRTLanes f = airy_film_lanes(in);
+    // The unpolarised mean and the clamps on all four lanes at once. Each select is std::clamp's
+    // (v < lo ? lo : hi < v ? hi : v), so that a NaN would pass unchanged as before.
+    F4 R = __builtin_convertvector(0.5 * (load(f.R_s) + load(f.R_p)), F4);
+    F4 T = __builtin_convertvector(0.5 * (load(f.T_s) + load(f.T_p)), F4);
+    const F4 zero = {0.0f, 0.0f, 0.0f, 0.0f}, one = {1.0f, 1.0f, 1.0f, 1.0f};
+#ifdef __AVX__
+    // maxps(a, b) is a > b ? a : b and minps(a, b) is a < b ? a : b, operand for operand the
+    // selects below, in one instruction each (GCC makes a compare and a blend of some of them).
+    R = F4(_mm_min_ps(one, _mm_max_ps(zero, R)));
+    T = F4(_mm_min_ps(one - R, _mm_max_ps(zero, T)));
+#else
+    R = R < zero ? zero : R;
+    R = one < R ? one : R;
+    const F4 T_max = one - R;
+    T = T < zero ? zero : T;
+    T = T_max < T ? T_max : T;
+#endif
+    FresnelRT out;
+    out.R = SampledSpectrum(std::array<float, kNumWavelengths>{R[0], R[1], R[2], R[3]});
+    out.T = SampledSpectrum(std::array<float, kNumWavelengths>{T[0], T[1], T[2], T[3]});
+    return out;
+  }
+
   std::shared_ptr<const IorSpectrum> ext_, film_;
   std::shared_ptr<Spectrum> film_k_;
   float thickness_nm_;
   std::shared_ptr<const Texture> thickness_;  // null: the constant thickness_nm_
   float constant_ext_ = 1.0f, constant_film_ = 1.0f;
+  // The same, widened once: no per-sample conversion or virtual call.
+  double constant_ext_d_ = 1.0, constant_film_d_ = 1.0, thickness_nm_d_ = 0.0;
+  bool ext_dispersive_, film_dispersive_;
   bool film_k_zero_ = false;
+  bool constant_ = false;  // constant indices, k = 0 and no thickness texture: eval's fast path
 };
 
 std::string format_number(double v) {

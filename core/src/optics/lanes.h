@@ -1,8 +1,8 @@
 #pragma once
 // Four doubles processed together: one lane per hero wavelength of a path (private to
-// core/src/optics). The type is a GCC/Clang vector extension, so each operator is one AVX2
-// instruction with -march=native, two SSE2 instructions without AVX, and plain scalar code
-// elsewhere; intrinsics only where the extension has no operator (sqrt, the sign-bit mask).
+// core/src: the optics and the thinfilm BSDF's glue). The type is a GCC/Clang vector extension,
+// so each operator is one AVX2 instruction with -march=native, two SSE2 instructions without
+// AVX, and plain scalar code elsewhere; intrinsics only where the extension has no operator (sqrt, the sign-bit mask).
 //
 // The elementary functions are written here rather than taken from libm, because libm has no
 // vector sincos or exp that GCC calls without -ffast-math:
