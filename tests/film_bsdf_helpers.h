@@ -1,7 +1,7 @@
 #pragma once
-// Helpers shared by the suites of the delta film BSDFs (thinfilm_bsdf_test, multilayer_bsdf_test):
-// the BSDF of a <bsdf> written inline, and its reflectance and transmittance read from its two
-// lobes.
+// Helpers shared by the suites of the coatings and their bases (thinfilm_bsdf_test,
+// multilayer_bsdf_test, coated_rough_bsdf_test, bsdf_pdf_wavelengths_test): the BSDF of a <bsdf>
+// written inline, and a delta BSDF's reflectance and transmittance read from its two lobes.
 #include <gtest/gtest.h>
 
 #include <memory>
@@ -13,11 +13,14 @@
 #include "spectra/bsdfs/conductor.h"
 #include "spectra/bsdfs/dielectric.h"
 #include "spectra/bsdfs/multilayer.h"
+#include "spectra/bsdfs/roughconductor.h"
+#include "spectra/bsdfs/roughdielectric.h"
 #include "spectra/bsdfs/thinfilm.h"
 
 namespace spectra::test {
 
-// A `multilayer`, `thinfilm`, `dielectric` or `conductor` BSDF from its XML, built by its plugin's
+// A `multilayer`, `thinfilm`, `dielectric`, `conductor`, `roughdielectric` or `roughconductor`
+// BSDF from its XML, built by its plugin's
 // builder (not the scene builder), so that each suite compares plugins side by side.
 inline std::unique_ptr<Bsdf> bsdf_from(const std::string& xml) {
   const SceneNode& node = bsdf_node(xml);
@@ -25,6 +28,8 @@ inline std::unique_ptr<Bsdf> bsdf_from(const std::string& xml) {
   if (node.type == "thinfilm") return build_thinfilm_bsdf(node);
   if (node.type == "dielectric") return build_dielectric_bsdf(node);
   if (node.type == "conductor") return build_conductor_bsdf(node);
+  if (node.type == "roughdielectric") return build_roughdielectric_bsdf(node);
+  if (node.type == "roughconductor") return build_roughconductor_bsdf(node);
   throw std::invalid_argument("bsdf_from: no builder for bsdf type '" + node.type + "'");
 }
 

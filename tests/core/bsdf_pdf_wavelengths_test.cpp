@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "bsdf_test_helpers.h"
+#include "film_bsdf_helpers.h"
 #include "render_helpers.h"
 #include "spectra/bsdfs/roughconductor.h"
 #include "spectra/bsdfs/roughdielectric.h"
@@ -31,12 +32,7 @@ namespace {
 const SurfaceInteraction kSi{};
 using test::direction_at;
 
-std::unique_ptr<Bsdf> bsdf_from(const std::string& xml) {
-  const SceneNode& node = test::bsdf_node(xml);
-  if (node.type == "thinfilm") return build_thinfilm_bsdf(node);
-  if (node.type == "roughconductor") return build_roughconductor_bsdf(node);
-  return build_roughdielectric_bsdf(node);
-}
+using test::bsdf_from;
 
 const std::string kGgx03 = R"(<string name="distribution" value="ggx"/><float name="alpha" value="0.3"/>)";
 const std::string kSf11Glass =

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "bsdf_test_helpers.h"
+#include "film_bsdf_helpers.h"
 #include "chi2.h"
 #include "render_helpers.h"
 #include "spectra/bsdfs/conductor.h"
@@ -34,15 +35,7 @@ const SurfaceInteraction kSi{};
 
 using test::direction_at;
 
-// The BSDF of one <bsdf> written inline, built by its plugin's builder.
-std::unique_ptr<Bsdf> bsdf_from(const std::string& xml) {
-  const SceneNode& node = test::bsdf_node(xml);
-  if (node.type == "thinfilm") return build_thinfilm_bsdf(node);
-  if (node.type == "multilayer") return build_multilayer_bsdf(node);
-  if (node.type == "conductor") return build_conductor_bsdf(node);
-  if (node.type == "roughconductor") return build_roughconductor_bsdf(node);
-  return build_roughdielectric_bsdf(node);
-}
+using test::bsdf_from;
 
 std::string num(double v) {
   char b[32];
