@@ -3,11 +3,13 @@
 //   matrix method): every one-layer hard case, each at its own tolerance;
 // - the scalar complex path, AiryFilm<double> one wavelength at a time: the same physics in
 //   another formulation (std::complex values, libm's sin, cos, exp and hypot, Smith's division),
-//   on a large randomized set of hard inputs, to 1e-12.
+//   on a large randomized set of hard inputs, to 1e-12 (plus, for thick films at grazing
+//   angles, what a few ulp of phase rounding move).
 // And the lane elementary functions (optics/lanes.h) against libm.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -131,10 +133,21 @@ class HardCases {
   std::mt19937 rng_;
 };
 
+// How far R_s, R_p, T_s, T_p move when the phase changes by 4 ulp (relative), in long double.
+double phase_rounding_effect(const LaneCase& c) {
+  using LD = long double;
+  const AiryFilm<LD> film(c.cos_theta, c.eta_ambient, std::complex<LD>(c.film.real(), c.film.imag()),
+                          std::complex<LD>(c.substrate.real(), c.substrate.imag()));
+  const LD d = c.thickness_nm, lambda = c.wavelength_nm;
+  const auto a = film(d, lambda), b = film(d * (1 + 4 * LD(DBL_EPSILON)), lambda);
+  return double(std::max({std::abs(a.R_s - b.R_s), std::abs(a.R_p - b.R_p), std::abs(a.T_s - b.T_s),
+                          std::abs(a.T_p - b.T_p)}));
+}
+
 TEST(ThinFilmLanes, MatchesTheScalarComplexPathOnRandomHardCases) {
   HardCases gen(20261213);
   constexpr int kCalls = 100000;
-  double worst = 0;
+  double worst = 0, max_phase_allowance = 0;
   int real_path_calls = 0;
   const auto propagating = [](const LaneCase& x) {
     const double sin2 = (1 - x.cos_theta) * (1 + x.cos_theta) * x.eta_ambient * x.eta_ambient;
@@ -164,7 +177,13 @@ TEST(ThinFilmLanes, MatchesTheScalarComplexPathOnRandomHardCases) {
       ASSERT_TRUE(std::isfinite(f.R_s[i]) && std::isfinite(f.R_p[i]) && std::isfinite(f.T_s[i]) &&
                   std::isfinite(f.T_p[i]))
           << "call " << call << " lane " << i;
-      ASSERT_LE(e, 1e-12) << "cos " << c[i].cos_theta << " n0 " << c[i].eta_ambient << " film "
+      // Both round the phase 2δ = 4π d N₁cosθ₁/λ in their own order, each to a few ulp of it; for
+      // thick films seen at grazing angles R and T are steep enough in δ for that to exceed
+      // 1e-12. The allowance is what a 4-ulp relative change of the phase (of d) moves them, in
+      // long double.
+      const double tolerance = e <= 1e-12 ? 1e-12 : 1e-12 + phase_rounding_effect(c[i]);
+      max_phase_allowance = std::max(max_phase_allowance, tolerance - 1e-12);
+      ASSERT_LE(e, tolerance) << "cos " << c[i].cos_theta << " n0 " << c[i].eta_ambient << " film "
                           << c[i].film << " d " << c[i].thickness_nm << " sub " << c[i].substrate
                           << " lambda " << c[i].wavelength_nm << ": R_s " << f.R_s[i] << " vs "
                           << ref.R_s << ", R_p " << f.R_p[i] << " vs " << ref.R_p << ", T_s "
@@ -173,36 +192,45 @@ TEST(ThinFilmLanes, MatchesTheScalarComplexPathOnRandomHardCases) {
     }
   }
   std::printf("%d lanes (%d calls of four lossless, propagating lanes): max |lanes - "
-              "AiryFilm<double>| over R_s, R_p, T_s, T_p = %.3g\n",
-              kCalls * kAiryLanes, real_path_calls, worst);
+              "AiryFilm<double>| over R_s, R_p, T_s, T_p = %.3g (largest phase-rounding allowance "
+              "beyond 1e-12: %.3g)\n",
+              kCalls * kAiryLanes, real_path_calls, worst, max_phase_allowance);
   EXPECT_GE(real_path_calls, kCalls / 2);
 }
 
-TEST(ThinFilmLanes, SincosMatchesLibm) {
+// sin(πq/2) against libm's sinl in long double of the same angle reduced exactly (fmod by 4 is
+// exact in binary floating point), so that the reference carries no error of its own argument.
+TEST(ThinFilmLanes, SincosQuarterTurnsMatchesLibm) {
   std::mt19937 rng(7);
+  const long double half_pi = 1.570796326794896619231321691639751442L;
   double worst = 0;
   for (int i = 0; i < 200000; ++i) {
-    // Up to 2π·20 µm·5/360 nm ≈ 1750 rad, the films' phases, and beyond.
-    const double scale = std::pow(10.0, std::uniform_real_distribution<double>(-8, 5.9)(rng));
-    double x[4];
-    for (double& v : x) v = scale * std::uniform_real_distribution<double>(-1, 1)(rng);
+    // Up to 8·20 µm·5/360 nm ≈ 2200 quarter turns, the films' phases, and beyond.
+    const double scale = std::pow(10.0, std::uniform_real_distribution<double>(-8, 6.5)(rng));
+    double q[4];
+    for (double& v : q) v = scale * std::uniform_real_distribution<double>(-1, 1)(rng);
     lanes::D4 s, c;
-    lanes::sincos(lanes::load(x), s, c);
+    lanes::sincos_quarter_turns(lanes::load(q), s, c);
     for (int j = 0; j < 4; ++j) {
-      worst = std::max({worst, std::abs(s[j] - std::sin(x[j])), std::abs(c[j] - std::cos(x[j]))});
-      ASSERT_NEAR(s[j], std::sin(x[j]), 4e-16 + 2e-16 * std::abs(std::sin(x[j]))) << x[j];
-      ASSERT_NEAR(c[j], std::cos(x[j]), 4e-16 + 2e-16 * std::abs(std::cos(x[j]))) << x[j];
+      const long double angle = (long double)std::fmod(q[j], 4.0) * half_pi;
+      const double sin_ref = double(sinl(angle)), cos_ref = double(cosl(angle));
+      worst = std::max({worst, std::abs(s[j] - sin_ref), std::abs(c[j] - cos_ref)});
+      ASSERT_NEAR(s[j], sin_ref, 2e-16 + 2e-16 * std::abs(sin_ref)) << q[j];
+      ASSERT_NEAR(c[j], cos_ref, 2e-16 + 2e-16 * std::abs(cos_ref)) << q[j];
     }
   }
-  // Exact multiples of π/2 come out as the nearest doubles' sines.
+  // Whole quarter turns are exact: the reduction leaves f = 0.
   lanes::D4 s, c;
-  lanes::sincos(lanes::D4{0.0, kPi / 2, kPi, 3 * kPi / 2}, s, c);
+  lanes::sincos_quarter_turns(lanes::D4{0.0, 1.0, 2.0, -1.0}, s, c);
   EXPECT_EQ(s[0], 0.0);
   EXPECT_EQ(c[0], 1.0);
-  EXPECT_NEAR(s[1], 1.0, 1e-16);
-  EXPECT_NEAR(c[2], -1.0, 1e-16);
-  EXPECT_NEAR(s[3], -1.0, 1e-16);
-  std::printf("sincos: max |error| against libm %.3g\n", worst);
+  EXPECT_EQ(s[1], 1.0);
+  EXPECT_EQ(c[1], 0.0);
+  EXPECT_EQ(s[2], 0.0);
+  EXPECT_EQ(c[2], -1.0);
+  EXPECT_EQ(s[3], -1.0);
+  EXPECT_EQ(c[3], 0.0);
+  std::printf("sincos_quarter_turns: max |error| against long double libm %.3g\n", worst);
 }
 
 TEST(ThinFilmLanes, ExpMatchesLibm) {

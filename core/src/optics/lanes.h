@@ -6,11 +6,11 @@
 //
 // The elementary functions are written here rather than taken from libm, because libm has no
 // vector sincos or exp that GCC calls without -ffast-math:
-// - sincos: Cody & Waite argument reduction (W. J. Cody, W. Waite, Software Manual for the
-//   Elementary Functions, 1980, ch. 8) by π/2 split into three parts, then the Taylor series of
-//   sin and cos on [−π/4, π/4] to degree 17 and 16 (remainders below 5e-17), with the quadrant
-//   selecting and negating them;
-// - exp for x ≤ 0: x = m ln2 + r, |r| ≤ ln2/2 (ln2 in two parts, Cody & Waite ch. 6), the
+// - sincos of an angle given in quarter turns (reduced exactly, by subtracting an integer), with
+//   fdlibm's minimax polynomials of sin and cos on [−π/4, π/4] (degree 13 and 14) and the
+//   quadrant selecting and negating them;
+// - exp for x ≤ 0: x = m ln2 + r, |r| ≤ ln2/2 (ln2 in two parts: W. J. Cody, W. Waite, Software
+//   Manual for the Elementary Functions, 1980, ch. 6), the
 //   Taylor series of e^r to degree 13 (remainder below 5e-18), and 2^m built in the exponent
 //   bits.
 // Both agree with glibc to a few ulp (thin_film_lanes_test checks the Airy film built on them
@@ -71,32 +71,43 @@ inline D4 round_to_integer(D4 x, M4& n) {
   return shifted - kRoundingShift;
 }
 
-// Arguments up to this magnitude are reduced exactly enough (the quadrant count stays below
-// 2^20, so its products with the first two parts of π/2, 33 bits each, are exact). Beyond it
-// the caller uses the scalar std::sin and std::cos.
-constexpr double kSincosMaxArgument = 1.0e6;
+// Arguments up to this magnitude (in quarter turns) are reduced exactly: the rounding shift
+// above needs |q| < 2^51. Beyond it the caller uses the scalar functions.
+constexpr double kSincosMaxQuarterTurns = 0x1p50;
 
-// sin x and cos x for |x| ≤ kSincosMaxArgument.
-inline void sincos(D4 x, D4& sin_x, D4& cos_x) {
+// sin(πq/2) and cos(πq/2) for |q| ≤ kSincosMaxQuarterTurns: the angle in quarter turns, which
+// the optics compute directly (the film phase 2δ = 4π d N cosθ / λ is 8 d N cosθ / λ quarter
+// turns). The reduction is then exact: f = q − k with k the nearest integer, |f| ≤ 1/2, so the
+// only rounding is that of q itself, and quadrant boundaries (q = 0, 1, 2, 3) give 0 and ±1
+// exactly.
+inline void sincos_quarter_turns(D4 q, D4& sin_x, D4& cos_x) {
   M4 quadrant;
-  const D4 k = round_to_integer(x * 0x1.45f306dc9c883p-1, quadrant);  // x · 2/π
-  // π/2 = kPiOver2A + kPiOver2B + kPiOver2C to 1e-37.
-  constexpr double kPiOver2A = 0x1.921fb544p+0, kPiOver2B = 0x1.0b4611a6p-34,
-                   kPiOver2C = 0x1.3198a2e037073p-69;
-  const D4 r = ((x - k * kPiOver2A) - k * kPiOver2B) - k * kPiOver2C;
-  const D4 z = r * r, z2 = z * z, z4 = z2 * z2;
-  // Taylor coefficients (−1)^j / (2j+1)! and (−1)^j / (2j)!, summed in Estrin's scheme (pairs,
-  // then pairs of pairs): the chain of dependent multiply-adds is 4 long instead of 8.
-  const D4 s_high = (1.0 / 362880 - z * (1.0 / 39916800)) +
-                    z2 * (1.0 / 6227020800 - z * (1.0 / 1307674368000)) +
-                    z4 * (1.0 / 355687428096000);
-  const D4 s_low = (-1.0 / 6 + z * (1.0 / 120)) + z2 * (-1.0 / 5040);
-  const D4 s = r + (r * z) * (s_low + (z2 * z) * s_high);
-  const D4 c_high = (1.0 / 40320 - z * (1.0 / 3628800)) +
-                    z2 * (1.0 / 479001600 - z * (1.0 / 87178291200)) + z4 * (1.0 / 20922789888000);
-  const D4 c_low = (-1.0 / 2 + z * (1.0 / 24)) + z2 * (-1.0 / 720);
-  const D4 c = 1.0 + z * (c_low + (z2 * z) * c_high);
-  // Quadrant q = k mod 4: sin x = s, c, −s, −c and cos x = c, −s, −c, s for q = 0, 1, 2, 3.
+  const D4 f = q - round_to_integer(q, quadrant);
+  // The minimax polynomials of fdlibm's __kernel_sin and __kernel_cos (Sun Microsystems, 1993,
+  // as in glibc and musl), within 2^-58 on [−π/4, π/4]: sin r = r + r³(S1 + S2 r² + … + S6 r¹⁰),
+  // cos r = 1 − r²/2 + r⁴(C1 + C2 r² + … + C6 r¹⁰), here in f = r/(π/2) with each coefficient
+  // scaled by its power of π/2 (in double at compile time: a relative rounding of ~1e-16 on
+  // terms at most 0.08, far below the result's ulp).
+  constexpr double h = 1.57079632679489661923, h2 = h * h;  // π/2
+  constexpr double S1 = -1.66666666666666324348e-01 * h2 * h,
+                   S2 = 8.33333333332248946124e-03 * h2 * h2 * h,
+                   S3 = -1.98412698298579493134e-04 * h2 * h2 * h2 * h,
+                   S4 = 2.75573137070700676789e-06 * h2 * h2 * h2 * h2 * h,
+                   S5 = -2.50507602534068634195e-08 * h2 * h2 * h2 * h2 * h2 * h,
+                   S6 = 1.58969099521155010221e-10 * h2 * h2 * h2 * h2 * h2 * h2 * h;
+  constexpr double C0 = -0.5 * h2, C1 = 4.16666666666666019037e-02 * h2 * h2,
+                   C2 = -1.38888888888741095749e-03 * h2 * h2 * h2,
+                   C3 = 2.48015872894767294178e-05 * h2 * h2 * h2 * h2,
+                   C4 = -2.75573143513906633035e-07 * h2 * h2 * h2 * h2 * h2,
+                   C5 = 2.08757232129817482790e-09 * h2 * h2 * h2 * h2 * h2 * h2,
+                   C6 = -1.13596475577881948265e-11 * h2 * h2 * h2 * h2 * h2 * h2 * h2;
+  // Estrin's scheme (pairs, then pairs of pairs): 3 dependent multiply-adds instead of 6.
+  const D4 z = f * f, z2 = z * z;
+  const D4 s_poly = (S1 + z * S2) + z2 * ((S3 + z * S4) + z2 * (S5 + z * S6));
+  const D4 c_poly = (C1 + z * C2) + z2 * ((C3 + z * C4) + z2 * (C5 + z * C6));
+  const D4 s = f * h + (f * z) * s_poly;
+  const D4 c = 1.0 + z * (C0 + z * c_poly);
+  // Quadrant k mod 4: sin = s, c, −s, −c and cos = c, −s, −c, s for k = 0, 1, 2, 3.
   const M4 odd = (quadrant & 1) != 0;
   const M4 sin_negative = (quadrant & 2) != 0;
   const M4 cos_negative = ((quadrant + 1) & 2) != 0;
@@ -114,7 +125,7 @@ inline D4 exp_nonpositive(D4 x) {
   // ln2 = kLn2A + kLn2B to 1e-27; m·kLn2A is exact (|m| ≤ 1022).
   constexpr double kLn2A = 0x1.62e42ffp-1, kLn2B = -0x1.718432a1b0e26p-35;
   const D4 r = (xc - md * kLn2A) - md * kLn2B;
-  // Taylor coefficients 1/n!, n = 0…13, in Estrin's scheme (as sincos).
+  // Taylor coefficients 1/n!, n = 0…13, in Estrin's scheme (pairs, then pairs of pairs).
   const D4 r2 = r * r, r4 = r2 * r2, r8 = r4 * r4;
   const D4 p01 = 1.0 + r, p23 = 1.0 / 2 + r * (1.0 / 6), p45 = 1.0 / 24 + r * (1.0 / 120),
            p67 = 1.0 / 720 + r * (1.0 / 5040), p89 = 1.0 / 40320 + r * (1.0 / 362880),

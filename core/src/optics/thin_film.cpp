@@ -191,7 +191,8 @@ void sqrt_upper_pair(C4 z1, C4 z2, C4& root1, C4& root2) {
 
 // The parts of every lane that both paths share.
 struct LaneSetup {
-  D4 c0, eta0, n_cos0, kd;
+  D4 c0, eta0, n_cos0;
+  D4 d_over_lambda, kd;  // the film thickness in wavelengths, and k₀d = 2π d/λ
   C4 film_n2, substrate_n2;
   C4 film_radicand, substrate_radicand;  // (N cosθ)²
 };
@@ -218,15 +219,17 @@ void matrix_form_lanes(const LaneSetup& L, C4 film_n_cos, C4 substrate_n_cos, M4
   }
 }
 
-// sin x and cos x, with the scalar functions for the lanes beyond the range of lanes::sincos.
+// sin(πq/2) and cos(πq/2), with the scalar functions for the lanes beyond the range of
+// lanes::sincos_quarter_turns (a film index above 1e12), reduced exactly by fmod first.
 // Inlined: passed by reference through memory, the four-wide results would cost a round trip.
-[[gnu::always_inline]] inline void sincos_any(D4 x, D4& sin_x, D4& cos_x) {
-  lanes::sincos(x, sin_x, cos_x);
-  if (!lanes::any(lanes::abs(x) > lanes::kSincosMaxArgument)) return;
+[[gnu::always_inline]] inline void sincos_quarter_turns_any(D4 q, D4& sin_x, D4& cos_x) {
+  lanes::sincos_quarter_turns(q, sin_x, cos_x);
+  if (!lanes::any(lanes::abs(q) > lanes::kSincosMaxQuarterTurns)) return;
   for (int i = 0; i < kAiryLanes; ++i)
-    if (std::abs(x[i]) > lanes::kSincosMaxArgument) {
-      sin_x[i] = std::sin(x[i]);
-      cos_x[i] = std::cos(x[i]);
+    if (std::abs(q[i]) > lanes::kSincosMaxQuarterTurns) {
+      const double angle = std::fmod(q[i], 4.0) * (optics_detail::kTwoPi<double> / 4);
+      sin_x[i] = std::sin(angle);
+      cos_x[i] = std::cos(angle);
     }
 }
 
@@ -271,8 +274,9 @@ PolarizedRTLanes lossless_lanes(const LaneSetup& L) {
   const RealChannelLanes ch[2] = {
       prepare_real(L.n_cos0, film_n_cos, substrate_n_cos),
       prepare_real(L.c0 * (n1_2 * n2_2), L.eta0 * (film_n_cos * n2_2), L.eta0 * (substrate_n_cos * n1_2))};
+  // 2δ = 4π (d/λ) N₁cosθ₁ is 8 (d/λ) N₁cosθ₁ quarter turns (8× is exact).
   D4 sin_2delta, cos_2delta;
-  sincos_any(2.0 * L.kd * film_n_cos, sin_2delta, cos_2delta);
+  sincos_quarter_turns_any(8.0 * L.d_over_lambda * film_n_cos, sin_2delta, cos_2delta);
   // |x + y e^{2iδ}|² with real x, y: (x + y cos 2δ)² + (y sin 2δ)², not expanded, whose
   // rounding would grow with the square of the cancellation in a near 0/0 denominator.
   D4 num2[2], den2[2], T_numerator[2], near_singular[2];
@@ -325,7 +329,7 @@ PolarizedRTLanes complex_lanes(const LaneSetup& L) {
   // e^{iδ}, δ = k₀d N₁cosθ₁ (Im δ ≥ 0, so |e^{iδ}| ≤ 1).
   const C4 delta = L.kd * film_n_cos;
   D4 sin_delta, cos_delta;
-  sincos_any(delta.re, sin_delta, cos_delta);
+  sincos_quarter_turns_any(4.0 * L.d_over_lambda * film_n_cos.re, sin_delta, cos_delta);
   const D4 magnitude =
       lanes::any(delta.im != 0.0) ? lanes::exp_nonpositive(-delta.im) : lanes::broadcast(1.0);
   const C4 e_i_delta{magnitude * cos_delta, magnitude * sin_delta};
@@ -355,7 +359,8 @@ PolarizedRTLanes airy_film_lanes(const AiryFilmLanesInput& in) {
   L.c0 = lanes::select(cos_abs < 1.0, cos_abs, lanes::broadcast(1.0));
   L.eta0 = load(in.eta_ambient);
   L.n_cos0 = L.eta0 * L.c0;
-  L.kd = optics_detail::kTwoPi<double> * load(in.thickness_nm) / load(in.wavelength_nm);
+  L.d_over_lambda = load(in.thickness_nm) / load(in.wavelength_nm);
+  L.kd = optics_detail::kTwoPi<double> * L.d_over_lambda;
   const C4 film{load(in.film_n), load(in.film_k)};
   const C4 substrate{load(in.substrate_n), load(in.substrate_k)};
   L.film_n2 = film * film;
