@@ -311,7 +311,7 @@ ComplexChannelLanes prepare_complex(C4 y0, C4 y1, C4 y2, D4 T_numerator) {
           kLanesTolerance2 * lanes::norm(a) * lanes::norm(b)};
 }
 
-PolarizedRTLanes complex_lanes(const LaneSetup& L) {
+[[gnu::noinline]] PolarizedRTLanes complex_lanes(const LaneSetup& L) {
   C4 film_n_cos, substrate_n_cos;
   sqrt_upper_pair(L.film_radicand, L.substrate_radicand, film_n_cos, substrate_n_cos);
   const D4 film_n_cos2 = lanes::norm(film_n_cos);
