@@ -147,8 +147,11 @@ PolarizedAmplitudes<long double> airy_film_amplitudes(
 // thickness. Same formulas and hard cases as AiryFilm<double>, in real arithmetic on four
 // lanes at once (thin_film.cpp; each complex number is two 4-wide registers, sin, cos and exp are
 // 4-wide polynomials, core/src/optics/lanes.h). The rare lanes that need the characteristic-
-// matrix form (near the film's critical angle, see above) or a phase beyond 1e6 rad take the
-// scalar code. Agrees with AiryFilm<double> to 1e-12 (thin_film_lanes_test).
+// matrix form (near the film's critical angle, see above) or a phase beyond 2^50 quarter turns
+// (a film index above ~1e12) take the scalar code. Agrees with AiryFilm<double> to 1e-12, plus,
+// for thick films near grazing incidence, what a few ulp of phase rounding move there
+// (thin_film_lanes_test). The renderer calls the same function with its inputs in registers
+// (core/src/optics/airy_film_lanes.h).
 constexpr int kAiryLanes = 4;
 struct alignas(32) AiryFilmLanesInput {
   double cos_theta_i[kAiryLanes];    // cosine of the incidence angle in the ambient, [0, 1]

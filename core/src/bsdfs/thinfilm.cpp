@@ -8,6 +8,7 @@
 
 #include "bsdfs/coated_base.h"
 #include "bsdfs/ior_parameter.h"
+#include "optics/airy_film_lanes.h"
 #include "optics/lanes.h"
 #include "spectra/scene_error.h"
 #include "spectra/spectrum_property.h"
@@ -117,8 +118,7 @@ class ThinFilmTerm final : public FresnelTerm {
   }
 
   // All four hero wavelengths in one four-lane evaluation (airy_film_lanes, in double: thin_film.h
-  // gives the precision and cost). Each input array is one 4-wide store, which the 4-wide loads of
-  // airy_film_lanes read straight from the store buffer.
+  // gives the precision and cost), its inputs passed in registers (optics/airy_film_lanes.h).
   __attribute__((always_inline)) static FresnelRT eval_lanes(float cos_theta_i, const SampledSpectrum& n_substrate,
                               const SampledSpectrum& k_substrate, const SampledWavelengths& w, lanes::D4 n_ext,
                               lanes::D4 n_film, lanes::D4 k_film, double thickness_nm) {
@@ -128,16 +128,10 @@ class ThinFilmTerm final : public FresnelTerm {
     // Seen from inside a dielectric substrate the stack reverses: substrate | film | exterior.
     const lanes::D4 n_sub = widen(n_substrate);
     const bool from_substrate = cos_theta_i < 0;
-    AiryFilmLanesInput in;
-    store(in.cos_theta_i, broadcast(std::fabs(double(cos_theta_i))));
-    store(in.eta_ambient, from_substrate ? n_sub : n_ext);
-    store(in.film_n, n_film);
-    store(in.film_k, k_film);
-    store(in.thickness_nm, broadcast(thickness_nm));
-    store(in.substrate_n, from_substrate ? n_ext : n_sub);
-    store(in.substrate_k, from_substrate ? broadcast(0.0) : widen(k_substrate));
-    store(in.wavelength_nm, widen(wavelengths(w)));
-    const PolarizedRTLanes f = airy_film_lanes(in);
+    const PolarizedRTLanes f = airy_film_lanes(
+        broadcast(std::fabs(double(cos_theta_i))), from_substrate ? n_sub : n_ext, n_film, k_film,
+        broadcast(thickness_nm), from_substrate ? n_ext : n_sub,
+        from_substrate ? broadcast(0.0) : widen(k_substrate), widen(wavelengths(w)));
     // The unpolarised mean and the clamps on all four lanes at once. Each select is std::clamp's
     // (v < lo ? lo : hi < v ? hi : v), so that a NaN would pass unchanged as before.
     F4 R = __builtin_convertvector(0.5 * (load(f.R_s) + load(f.R_p)), F4);

@@ -1,5 +1,6 @@
 #include "spectra/thin_film.h"
 
+#include "optics/airy_film_lanes.h"
 #include "optics/lanes.h"
 #include "optics/stratified.h"
 
@@ -352,17 +353,22 @@ ComplexChannelLanes prepare_complex(C4 y0, C4 y1, C4 y2, D4 T_numerator) {
 
 }  // namespace
 
-PolarizedRTLanes airy_film_lanes(const AiryFilmLanesInput& in) {
-  using lanes::load;
+namespace {
+
+// The body of both entry points, inlined into each (the struct one is used by the tests and
+// benches, the register one by the renderer).
+[[gnu::always_inline]] inline PolarizedRTLanes evaluate_lanes(D4 cos_theta_i, D4 eta_ambient, D4 film_n,
+                                                              D4 film_k, D4 thickness_nm, D4 substrate_n,
+                                                              D4 substrate_k, D4 wavelength_nm) {
   LaneSetup L;
-  const D4 cos_abs = lanes::abs(load(in.cos_theta_i));
+  const D4 cos_abs = lanes::abs(cos_theta_i);
   L.c0 = lanes::select(cos_abs < 1.0, cos_abs, lanes::broadcast(1.0));
-  L.eta0 = load(in.eta_ambient);
+  L.eta0 = eta_ambient;
   L.n_cos0 = L.eta0 * L.c0;
-  L.d_over_lambda = load(in.thickness_nm) / load(in.wavelength_nm);
+  L.d_over_lambda = thickness_nm / wavelength_nm;
   L.kd = optics_detail::kTwoPi<double> * L.d_over_lambda;
-  const C4 film{load(in.film_n), load(in.film_k)};
-  const C4 substrate{load(in.substrate_n), load(in.substrate_k)};
+  const C4 film{film_n, film_k};
+  const C4 substrate{substrate_n, substrate_k};
   L.film_n2 = film * film;
   L.substrate_n2 = substrate * substrate;
   L.film_radicand = n_cos_theta_squared(film, L.eta0, L.n_cos0);
@@ -370,6 +376,21 @@ PolarizedRTLanes airy_film_lanes(const AiryFilmLanesInput& in) {
   const M4 complex = (L.film_radicand.im != 0.0) | (L.substrate_radicand.im != 0.0) |
                      (L.film_radicand.re <= 0.0) | (L.substrate_radicand.re <= 0.0);
   return lanes::any(complex) ? complex_lanes(L) : lossless_lanes(L);
+}
+
+}  // namespace
+
+PolarizedRTLanes airy_film_lanes(D4 cos_theta_i, D4 eta_ambient, D4 film_n, D4 film_k, D4 thickness_nm,
+                                 D4 substrate_n, D4 substrate_k, D4 wavelength_nm) {
+  return evaluate_lanes(cos_theta_i, eta_ambient, film_n, film_k, thickness_nm, substrate_n, substrate_k,
+                        wavelength_nm);
+}
+
+PolarizedRTLanes airy_film_lanes(const AiryFilmLanesInput& in) {
+  using lanes::load;
+  return evaluate_lanes(load(in.cos_theta_i), load(in.eta_ambient), load(in.film_n), load(in.film_k),
+                         load(in.thickness_nm), load(in.substrate_n), load(in.substrate_k),
+                         load(in.wavelength_nm));
 }
 
 template class AiryFilm<float>;
