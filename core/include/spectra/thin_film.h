@@ -42,14 +42,14 @@
 //   |-----------------|------------------------------|--------------------|-----------------------|
 //   | float           | 1.3e-6 / 1.8e-5              | 1.4e-4             | 1.5e-4                |
 //   | double          | 1.6e-15 / 2.1e-13            | 2.4e-13            | 1.5e-7 (√ε, any code) |
-//   | airy_film_lanes | 1.5e-15 / 3.1e-14            | 2.4e-13            | 1.5e-7 (√ε, any code) |
+//   | airy_film_lanes | 1.5e-15 / 3.1e-14            | 2.1e-13            | 1.5e-7 (√ε, any code) |
 //
 //   | cost, ns of CPU time per call          | float | double |  (plain fresnel_dielectric: 6.9 ns)
 //   |----------------------------------------|-------|--------|
 //   | airy_film (1 wavelength)               |  256  |  130   |
 //   | AiryFilm: prepare + 4 λ                |  380  |  291   |
-//   | airy_film_lanes, 4 λ, lossless film    |       |   84   |
-//   | airy_film_lanes, 4 λ, absorbing film   |       |  161   |
+//   | airy_film_lanes, 4 λ, lossless film    |       |   80   |
+//   | airy_film_lanes, 4 λ, absorbing film   |       |  155   |
 //
 // Double costs less than float here (the float path needs double for its divisions and square
 // roots anyway, to keep their range), and is ~1e8 times more accurate. The renderer uses
