@@ -22,6 +22,11 @@ option(SPECTRA_LTO "Link-time optimisation in Release builds" ON)
 
 if(SPECTRA_NATIVE_ARCH)
   add_compile_options(-march=native)
+else()
+  # The 4-wide double lanes of the optics (core/src/optics/lanes.h) pass between core's own
+  # files, all built with the same flags, so GCC's note that their calling convention differs
+  # with and without AVX concerns no caller.
+  add_compile_options(-Wno-psabi)
 endif()
 # Nothing reads errno after a math call, and without this every sqrt carries a branch to the
 # library for negative arguments, which also blocks vectorising the per-wavelength loops.
