@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "spectra/complex_fresnel.h"
+#include "spectra/thin_film.h"  // PolarizedRTLanes, kAiryLanes
 
 namespace spectra {
 
@@ -90,5 +91,38 @@ PolarizedAmplitudes<long double> multilayer_amplitudes(long double cos_theta_i,
                                                        std::size_t count,
                                                        std::complex<long double> substrate_ior,
                                                        long double wavelength_nm);
+
+// ---- four lanes -------------------------------------------------------------------------
+// Four stacks evaluated together, one per SIMD lane: the renderer's four hero wavelengths, each
+// with its own indices in every layer (dispersive layers), its own ambient and substrate index,
+// angle and wavelength; the lanes share the layer count. The transfer-matrix method of
+// TransferMatrixStack<double> with the same hard cases (multilayer_lanes.cpp):
+// - the characteristic vector [B, C] = M₁(M₂(…(M_n [1, Y_sub]))) is built from the substrate
+//   side, four complex products per layer and polarisation instead of a matrix product's eight;
+// - each layer's phase is computed in quarter turns, δ/(π/2) = 4 (d/λ) Re(N cosθ), and its sine
+//   and cosine by lanes::sincos_quarter_turns (exact reduction), e^{−Im δ} by
+//   lanes::exp_nonpositive;
+// - a layer that is lossless and propagating in every lane (k = 0, N² > n₀² sin²θ₀) has a real
+//   admittance and a real phase: its unscaled matrix [[cos δ, −i sin δ/Y], [−i Y sin δ, cos δ]]
+//   is applied in real arithmetic (|e^{iδ}| = 1, so the scaling is not needed; sin δ/Y ≤ k₀d);
+// - any other layer (absorbing, evanescent: total internal reflection, frustrated TIR, exactly
+//   the critical angle) takes the scaled complex matrix of TransferMatrixStack in all four
+//   lanes, with sin δ/Y = k₀d·(e^{2iδ} − 1)/(2iδ) and k₀d where 2iδ = 0, and its |e^{iδ}|² put
+//   back into T. The substrate may absorb or reflect totally in any case.
+// Agrees with TransferMatrixStack<double> to 1e-12, plus what a few ulp of phase rounding move
+// in thick stacks seen at grazing angles (multilayer_lanes_test). Layers are listed from the
+// ambient side; count may be 0 (the bare interface).
+struct alignas(32) MultilayerLanesLayer {
+  double n[kAiryLanes], k[kAiryLanes];  // layer index n + ik per lane, k ≥ 0
+  double thickness_nm[kAiryLanes];      // ≥ 0
+};
+struct alignas(32) MultilayerLanesInput {
+  double cos_theta_i[kAiryLanes];    // cosine of the incidence angle in the ambient, [0, 1]
+  double eta_ambient[kAiryLanes];    // real ambient index (> 0)
+  double substrate_n[kAiryLanes], substrate_k[kAiryLanes];  // substrate index n + ik
+  double wavelength_nm[kAiryLanes];  // vacuum wavelength (> 0)
+};
+PolarizedRTLanes multilayer_lanes(const MultilayerLanesInput& in, const MultilayerLanesLayer* layers,
+                                  std::size_t count);
 
 }  // namespace spectra

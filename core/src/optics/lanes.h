@@ -137,6 +137,37 @@ inline D4 exp_nonpositive(D4 x) {
   return select(underflow, broadcast(0.0), p * two_m);
 }
 
+// e^x − 1 for x ≤ 0, to a few ulp of the result also where it is small: the Taylor series of
+// expm1 to degree 13 for |x| < ln2/2 (remainder below 2e-17 relative), where exp(x) − 1 would
+// lose the leading digits to cancellation; exp_nonpositive(x) − 1 beyond, where the result is
+// at least 0.29 in magnitude and the subtraction costs at most 2 ulp. The multilayer's layer
+// phase needs it for (e^{2iδ} − 1)/(2iδ) of nearly transparent absorbing layers.
+inline D4 expm1_nonpositive(D4 x) {
+  const D4 x2 = x * x, x4 = x2 * x2, x8 = x4 * x4;
+  const D4 p12 = 1.0 / 2 + x * (1.0 / 6), p34 = 1.0 / 24 + x * (1.0 / 120),
+           p56 = 1.0 / 720 + x * (1.0 / 5040), p78 = 1.0 / 40320 + x * (1.0 / 362880),
+           p910 = 1.0 / 3628800 + x * (1.0 / 39916800),
+           p1112 = 1.0 / 479001600 + x * (1.0 / 6227020800);
+  // x + x²(1/2! + x/3! + … + x¹¹/13!), the bracket in Estrin's scheme.
+  const D4 bracket = (p12 + x2 * p34) + x4 * (p56 + x2 * p78) + x8 * (p910 + x2 * p1112);
+  const D4 series = x + x2 * bracket;
+  return select(x > -0.34657359027997264, series, exp_nonpositive(x) - 1.0);
+}
+
+// sincos_quarter_turns for any finite q: the lanes beyond kSincosMaxQuarterTurns (a layer index
+// above ~1e12) take libm's sin and cos of the angle reduced exactly by fmod first. Inlined:
+// passed by reference through memory, the four-wide results would cost a round trip.
+[[gnu::always_inline]] inline void sincos_quarter_turns_unbounded(D4 q, D4& sin_x, D4& cos_x) {
+  sincos_quarter_turns(q, sin_x, cos_x);
+  if (!any(abs(q) > kSincosMaxQuarterTurns)) return;
+  for (int i = 0; i < kLanes; ++i)
+    if (std::abs(q[i]) > kSincosMaxQuarterTurns) {
+      const double angle = std::fmod(q[i], 4.0) * 1.57079632679489661923;
+      sin_x[i] = std::sin(angle);
+      cos_x[i] = std::cos(angle);
+    }
+}
+
 // Complex numbers, four at once, as separate real and imaginary parts.
 struct C4 {
   D4 re, im;
