@@ -138,6 +138,73 @@ void precision() {
   std::printf("non-finite results: %d\n\n", nonfinite);
 }
 
+// The stacks of the multilayer BSDF: 5 and 14 layers (a TiO2/SiO2 Bragg mirror, one layer of
+// it replaced by a variable one), lossless or with absorbing layers, over glass, air (thin-walled)
+// and gold, at every angle of grid() and 5 wavelengths. Error of float, double and the four-lane
+// evaluation against long double; the lanes get this stack in lane 0 and other angles and
+// wavelengths in the others.
+void stack_precision() {
+  std::vector<double> cosines;
+  for (int deg = 0; deg <= 90; deg += 5) cosines.push_back(std::sin((90 - deg) * kPi / 180));
+  cosines.push_back(std::cos(89.9 * kPi / 180));
+  cosines.push_back(std::cos(std::asin(1.46 / 2.35)));  // the SiO2 layers' critical angle from n0 = 2.35
+  std::printf("precision of stacks: max over R_s, R_p, T_s, T_p of |value - long double "
+              "multilayer|, 3 variable layers x 2 losses x 3 substrates x %zu angles x 5 "
+              "wavelengths x 2 ambients\n", cosines.size());
+  std::printf("%-34s %8s %12s %12s %12s %12s\n", "", "cases", "median", "p99", "p99.9", "max");
+  const std::vector<std::complex<double>> variable = {{1.2, 0}, {1.0, 0}, {2.0, 0}};
+  const std::vector<std::complex<double>> substrates = {{1.5, 0}, {1.0, 0}, {0.27, 2.9}};
+  for (int count : {5, 14}) {
+    Errors e_float, e_double, e_lanes;
+    for (double n0 : {1.0, 2.35})
+      for (auto var : variable)
+        for (bool absorbing : {false, true})
+          for (auto sub : substrates)
+            for (double c : cosines)
+              for (double lambda : {360.0, 450.0, 550.0, 650.0, 830.0}) {
+                std::vector<FilmLayer<double>> d(count);
+                for (int j = 0; j < count; ++j)
+                  d[j] = j % 2 ? FilmLayer<double>{{1.46, 0}, 94} : FilmLayer<double>{{2.35, absorbing ? 0.02 : 0.0}, 58};
+                d[count / 2] = {var, 300};
+                std::vector<FilmLayer<LD>> ld;
+                std::vector<FilmLayer<float>> f;
+                std::vector<MultilayerLanesLayer> lanes(count);
+                for (int j = 0; j < count; ++j) {
+                  ld.push_back({std::complex<LD>(d[j].ior), LD(d[j].thickness_nm)});
+                  f.push_back({std::complex<float>(d[j].ior), float(d[j].thickness_nm)});
+                  for (int i = 0; i < kAiryLanes; ++i) {
+                    lanes[j].n[i] = d[j].ior.real();
+                    lanes[j].k[i] = d[j].ior.imag();
+                    lanes[j].thickness_nm[i] = d[j].thickness_nm;
+                  }
+                }
+                const auto ref = multilayer(LD(c), LD(n0), ld.data(), count, std::complex<LD>(sub), LD(lambda));
+                e_double.add(worst(multilayer(c, n0, d.data(), count, sub, lambda), ref));
+                e_float.add(worst(multilayer(float(c), float(n0), f.data(), count,
+                                             std::complex<float>(sub), float(lambda)), ref));
+                MultilayerLanesInput in;
+                for (int i = 0; i < kAiryLanes; ++i) {
+                  in.cos_theta_i[i] = i == 0 ? c : 0.2 * i;
+                  in.eta_ambient[i] = n0;
+                  in.substrate_n[i] = sub.real();
+                  in.substrate_k[i] = sub.imag();
+                  in.wavelength_nm[i] = lambda + 50 * i;
+                }
+                const PolarizedRTLanes l = multilayer_lanes(in, lanes.data(), count);
+                e_lanes.add(worst(PolarizedRT<double>{l.R_s[0], l.R_p[0], l.T_s[0], l.T_p[0]}, ref));
+              }
+    auto row = [&](const char* what, Errors& e) {
+      const std::string name = std::string(what) + ", " + std::to_string(count) + " layers";
+      std::printf("%-34s %8zu %12.3g %12.3g %12.3g %12.3g\n", name.c_str(), e.values.size(),
+                  e.quantile(0.5), e.quantile(0.99), e.quantile(0.999), e.quantile(1.0));
+    };
+    row("multilayer float", e_float);
+    row("multilayer double", e_double);
+    row("multilayer_lanes", e_lanes);
+  }
+  std::printf("\n");
+}
+
 using spectra::bench::thread_ns;
 
 // ns of thread CPU time per call: the fastest of 9 passes over `n` inputs in each of 3 rounds
@@ -308,12 +375,53 @@ void cost_round(int n, const std::vector<float>& cosines, const std::vector<floa
                                          {{1.46, 0.0}, 94.0}};
     return float(multilayer(double(cosines[i]), 1.0, layers, 5, {1.5, 0.0}, double(lambda[i])).R());
   });
+  // The multilayer BSDF's stacks: four hero wavelengths 117.5 nm apart, each a 5- or 14-layer
+  // stack (the Bragg mirror of thinfilm_bench, its first layer variable) over glass, before (four
+  // float calls, as the BSDF made them) and with multilayer_lanes (filling the lane input
+  // included, as the BSDF does for a dispersive stack).
+  const auto bragg_float = [&](int i, int count, float k) {
+    FilmLayer<float> layers[14];
+    for (int j = 0; j < count; ++j)
+      layers[j] = j % 2 ? FilmLayer<float>{{1.46f, 0.0f}, 94.0f} : FilmLayer<float>{{2.35f, k}, 58.0f};
+    layers[0] = {{film_n[i], k}, thickness[i]};
+    float sum = 0;
+    for (int w = 0; w < 4; ++w) sum += multilayer(cosines[i], 1.0f, layers, count, {1.5f, 0.0f}, lambda[i] + 117.5f * w).R();
+    return sum;
+  };
+  const auto bragg_lanes = [&](int i, int count, double k) {
+    MultilayerLanesLayer layers[14];
+    for (int j = 0; j < count; ++j)
+      for (int w = 0; w < 4; ++w) {
+        layers[j].n[w] = j == 0 ? film_n[i] + 0.01 * w : j % 2 ? 1.46 : 2.35;
+        layers[j].k[w] = j % 2 ? 0.0 : k;
+        layers[j].thickness_nm[w] = j == 0 ? thickness[i] : j % 2 ? 94.0 : 58.0;
+      }
+    MultilayerLanesInput in;
+    for (int w = 0; w < 4; ++w) {
+      in.cos_theta_i[w] = cosines[i];
+      in.eta_ambient[w] = 1.0;
+      in.substrate_n[w] = 1.5;
+      in.substrate_k[w] = 0.0;
+      in.wavelength_nm[w] = lambda[i] + 117.5 * w;
+    }
+    const PolarizedRTLanes f = multilayer_lanes(in, layers, count);
+    return float(f.R_s[0] + f.R_p[1] + f.R_s[2] + f.R_p[3]);
+  };
+  time_it("4 x multilayer float, 5 layers", n, [&](int i) { return bragg_float(i, 5, 0.0f); });
+  time_it("multilayer_lanes: 4 wavelengths, 5 layers", n, [&](int i) { return bragg_lanes(i, 5, 0.0); });
+  time_it("4 x multilayer float, 14 layers", n, [&](int i) { return bragg_float(i, 14, 0.0f); });
+  time_it("multilayer_lanes: 4 wavelengths, 14 layers", n, [&](int i) { return bragg_lanes(i, 14, 0.0); });
+  time_it("4 x multilayer float, 14 layers, absorbing (k=0.02)", n,
+          [&](int i) { return bragg_float(i, 14, 0.02f); });
+  time_it("multilayer_lanes: 4 wavelengths, 14 layers, absorbing", n,
+          [&](int i) { return bragg_lanes(i, 14, 0.02); });
 }
 
 }  // namespace
 
 int main() {
   precision();
+  stack_precision();
   cost();
   return 0;
 }

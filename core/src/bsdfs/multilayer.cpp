@@ -8,6 +8,8 @@
 
 #include "bsdfs/coated_base.h"
 #include "bsdfs/ior_parameter.h"
+#include "optics/lanes.h"
+#include "optics/multilayer_lanes.h"
 #include "spectra/multilayer.h"
 #include "spectra/scene_error.h"
 
@@ -18,48 +20,53 @@ namespace {
 constexpr float kMaxThicknessNm = 20000.0f;  // the validated range of the optics
 constexpr size_t kMaxLayers = 256;           // per stack after `repeat`; bounds the per-sample array
 
+// Four floats (one per hero wavelength) widened to four doubles: exact.
+lanes::D4 widen(const SampledSpectrum& s) { return lanes::D4{s[0], s[1], s[2], s[3]}; }
+
 class MultilayerTerm final : public FresnelTerm {
  public:
   MultilayerTerm(std::shared_ptr<const IorSpectrum> ext, std::vector<StackLayer> layers)
       : ext_(std::move(ext)), layers_(std::move(layers)) {
-    dispersive_ = ext_->dispersive();
-    for (const StackLayer& l : layers_) dispersive_ = dispersive_ || l.ior->dispersive();
+    for (const StackLayer& l : layers_) layers_dispersive_ = layers_dispersive_ || l.ior->dispersive();
     if (!ext_->dispersive()) constant_ext_ = float(ext_->eta(550.0));
-    // Constant indices: the stack is the same at every wavelength, built once in both orders.
-    if (!dispersive_) {
-      for (const StackLayer& l : layers_) front_.push_back({{float(l.ior->eta(550.0)), l.k}, l.thickness_nm});
-      back_.assign(front_.rbegin(), front_.rend());
+    // Both orders of the stack in the layout of multilayer_lanes, built once: the whole stack for
+    // constant indices, k and the thickness (the per-wavelength index filled in per sample) for
+    // dispersive layers.
+    const size_t n = layers_.size();
+    front_.resize(n);
+    back_.resize(n);
+    for (size_t j = 0; j < n; ++j) {
+      const StackLayer& l = layers_[j];
+      const double eta = l.ior->dispersive() ? 0.0 : double(float(l.ior->eta(550.0)));
+      for (int i = 0; i < lanes::kLanes; ++i) {
+        front_[j].n[i] = back_[n - 1 - j].n[i] = eta;
+        front_[j].k[i] = back_[n - 1 - j].k[i] = l.k;
+        front_[j].thickness_nm[i] = back_[n - 1 - j].thickness_nm[i] = l.thickness_nm;
+      }
+    }
+    // A repeated stack (`repeat`) shares its index spectra: each is looked up once per sample.
+    first_same_ior_.resize(n);
+    for (size_t j = 0; j < n; ++j) {
+      first_same_ior_[j] = j;
+      for (size_t m = 0; m < j; ++m)
+        if (layers_[m].ior == layers_[j].ior) {
+          first_same_ior_[j] = m;
+          break;
+        }
     }
   }
 
   std::shared_ptr<const IorSpectrum> ambient_ior() const override { return ext_; }
 
+  // All four hero wavelengths in one four-lane evaluation (multilayer_lanes, in double:
+  // multilayer.h gives the precision and cost), dispersive or not.
   FresnelRT eval(float cos_theta_i, const SampledSpectrum& n_substrate, const SampledSpectrum& k_substrate,
                  const SampledWavelengths& w, const SurfaceInteraction&) const override {
-    const bool from_substrate = cos_theta_i < 0;
-    const float cos_i = std::fabs(cos_theta_i);
-    const size_t n = layers_.size();
-    std::array<FilmLayer<float>, kMaxLayers> scratch;
-    FresnelRT out;
-    for (int i = 0; i < kNumWavelengths; ++i) {
-      const float lambda = w.lambda_nm(i);
-      const FilmLayer<float>* stack = from_substrate ? back_.data() : front_.data();
-      if (dispersive_) {
-        for (size_t j = 0; j < n; ++j) {
-          const StackLayer& l = layers_[from_substrate ? n - 1 - j : j];
-          scratch[j] = {{float(l.ior->eta(lambda)), l.k}, l.thickness_nm};
-        }
-        stack = scratch.data();
-      }
-      const float n_ext = ext_->dispersive() ? float(ext_->eta(lambda)) : constant_ext_;
-      // Seen from inside a dielectric substrate the stack reverses: substrate | layers | exterior.
-      const PolarizedRT<float> f =
-          from_substrate ? multilayer(cos_i, n_substrate[i], stack, n, {n_ext, 0.0f}, lambda)
-                         : multilayer(cos_i, n_ext, stack, n, {n_substrate[i], k_substrate[i]}, lambda);
-      out.R[i] = std::clamp(f.R(), 0.0f, 1.0f);
-      out.T[i] = std::clamp(f.T(), 0.0f, 1.0f - out.R[i]);
-    }
-    return out;
+    SampledSpectrum lambda;
+    for (int i = 0; i < kNumWavelengths; ++i) lambda[i] = w.lambda_nm(i);
+    if (layers_dispersive_) return eval_dispersive(cos_theta_i, n_substrate, k_substrate, lambda);
+    return eval_stack(cos_theta_i < 0 ? back_.data() : front_.data(), cos_theta_i, n_substrate, k_substrate,
+                      lambda);
   }
 
   std::string to_string() const override {
@@ -73,10 +80,60 @@ class MultilayerTerm final : public FresnelTerm {
   }
 
  private:
+  // The per-wavelength indices filled into a copy of the stack (out of line: the copy is up to
+  // 24 KiB, which the constant stack's frame need not hold).
+  __attribute__((noinline)) FresnelRT eval_dispersive(float cos_theta_i, const SampledSpectrum& n_substrate,
+                                                      const SampledSpectrum& k_substrate,
+                                                      const SampledSpectrum& lambda) const {
+    const bool from_substrate = cos_theta_i < 0;
+    const size_t n = layers_.size();
+    std::array<MultilayerLanesLayer, kMaxLayers> scratch;
+    const std::vector<MultilayerLanesLayer>& prebuilt = from_substrate ? back_ : front_;
+    std::copy(prebuilt.begin(), prebuilt.end(), scratch.begin());
+    // Layer j of the exterior-first list sits at n − 1 − j in the reversed stack. The index is
+    // rounded to float first, as a SampledSpectrum of indices holds it.
+    const auto at = [&](size_t j) { return from_substrate ? n - 1 - j : j; };
+    for (size_t j = 0; j < n; ++j) {
+      if (!layers_[j].ior->dispersive()) continue;
+      const size_t first = first_same_ior_[j];
+      if (first != j) {
+        std::copy_n(scratch[at(first)].n, lanes::kLanes, scratch[at(j)].n);
+        continue;
+      }
+      for (int i = 0; i < lanes::kLanes; ++i) scratch[at(j)].n[i] = float(layers_[j].ior->eta(lambda[i]));
+    }
+    return eval_stack(scratch.data(), cos_theta_i, n_substrate, k_substrate, lambda);
+  }
+
+  FresnelRT eval_stack(const MultilayerLanesLayer* stack, float cos_theta_i, const SampledSpectrum& n_substrate,
+                       const SampledSpectrum& k_substrate, const SampledSpectrum& lambda) const {
+    using lanes::broadcast;
+    using lanes::D4;
+    const bool from_substrate = cos_theta_i < 0;
+    D4 n_ext = broadcast(constant_ext_);
+    if (ext_->dispersive()) {
+      SampledSpectrum eta;
+      for (int i = 0; i < kNumWavelengths; ++i) eta[i] = float(ext_->eta(lambda[i]));
+      n_ext = widen(eta);
+    }
+    const D4 n_sub = widen(n_substrate);
+    // Seen from inside a dielectric substrate the stack reverses: substrate | layers | exterior.
+    const PolarizedRTLanes f = multilayer_lanes(
+        broadcast(std::fabs(double(cos_theta_i))), from_substrate ? n_sub : n_ext, stack, layers_.size(),
+        from_substrate ? n_ext : n_sub, from_substrate ? broadcast(0.0) : widen(k_substrate), widen(lambda));
+    FresnelRT out;
+    for (int i = 0; i < kNumWavelengths; ++i) {
+      out.R[i] = std::clamp(float(0.5 * (f.R_s[i] + f.R_p[i])), 0.0f, 1.0f);
+      out.T[i] = std::clamp(float(0.5 * (f.T_s[i] + f.T_p[i])), 0.0f, 1.0f - out.R[i]);
+    }
+    return out;
+  }
+
   std::shared_ptr<const IorSpectrum> ext_;
   std::vector<StackLayer> layers_;
-  std::vector<FilmLayer<float>> front_, back_;  // constant-index stacks, in both orders
-  bool dispersive_ = false;
+  std::vector<MultilayerLanesLayer> front_, back_;  // the stack in both orders (above)
+  std::vector<size_t> first_same_ior_;  // the first layer with the same index spectrum
+  bool layers_dispersive_ = false;
   float constant_ext_ = 1.0f;
 };
 

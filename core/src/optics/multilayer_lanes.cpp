@@ -81,7 +81,9 @@ struct StackState {
 }
 
 // Any other layer: the scaled complex matrix of optics_detail::layer_phase and layer_matrix.
-[[gnu::noinline]] void apply_general(StackState& st, C4 ior, C4 radicand, D4 d_over_lambda) {
+// Inlined, like the lossless layer: out of line, the state would live in memory through the whole
+// loop (by reference) or be copied per call (by value), either costing more than the code size.
+[[gnu::always_inline]] inline StackState apply_general(StackState st, C4 ior, C4 radicand, D4 d_over_lambda) {
   const C4 y = lanes::sqrt_upper(radicand);  // N cosθ, Im ≥ 0
   const D4 kd = optics_detail::kTwoPi<double> * d_over_lambda;
   const D4 im_delta = kd * y.im;  // ≥ 0
@@ -106,6 +108,7 @@ struct StackState {
   apply_complex(st.s, diagonal, sin_over_y, y2 * sin_over_y);
   apply_complex(st.p, diagonal, n2 * sin_over_y, lanes::div(y2, n2) * sin_over_y);
   st.transmitted_phase = st.transmitted_phase * (magnitude * magnitude);
+  return st;
 }
 
 // R and T of one polarisation from [B, C], as optics_detail::channel_from_matrix: y₀B + C = 0
@@ -136,7 +139,7 @@ PolarizedRTLanes evaluate(D4 cos_theta_i, D4 eta_ambient, const MultilayerLanesL
     const D4 d_over_lambda = lanes::load(l.thickness_nm) * inv_lambda;
     const C4 radicand = n_cos_theta_squared({n, k}, eta_ambient, n_cos0);
     if (lanes::any((k != 0.0) | (radicand.re <= 0.0)))
-      apply_general(st, {n, k}, radicand, d_over_lambda);
+      st = apply_general(st, {n, k}, radicand, d_over_lambda);
     else
       apply_lossless(st, n, radicand.re, d_over_lambda);
   }
