@@ -6,6 +6,12 @@
 // bare Fresnel term (fresnel_term.h) as `thinfilm` does; everything `thinfilm` says about bases,
 // energy, lobe choice and spectral termination holds here too (see thinfilm.h).
 //
+// Cost: the four hero wavelengths are the four lanes of one transfer-matrix evaluation in double
+// (multilayer_lanes, multilayer.h), dispersive layers or not, converted to float at the end; a
+// 14-layer Bragg mirror over glass costs ~700 ns per BSDF sample, 15× a bare `dielectric` sample
+// (it was 9300 ns, 206×, with one float evaluation per wavelength; bench/README.md), roughly
+// 45 ns per lossless layer and twice that per absorbing one.
+//
 // Syntax. Mitsuba's grammar has no free-form child elements, only objects (`bsdf`, `texture`, ...)
 // and properties, so each layer is a nested `<bsdf type="layer">` node, valid only inside a
 // multilayer (anywhere else it is a SceneError). Layers are listed in document order from the
