@@ -466,6 +466,10 @@ TEST(SceneDescriptionErrors, StrictNumbers) {
   EXPECT_ERROR_HAS(bad("float", "inf"), "is infinite");
   EXPECT_ERROR_HAS(bad("float", "-infinity"), "is infinite");
   EXPECT_ERROR_HAS(bad("float", "1e999"), "out of the range");
+  // Finite in double but infinite in the float the renderer keeps it in.
+  EXPECT_ERROR_HAS(bad("float", "1e308"), "value '1e308' is beyond single precision");
+  EXPECT_ERROR_HAS(bad("float", "-3.5e38"), "is beyond single precision");
+  EXPECT_ERROR_HAS(bad("rgb", "0.5, 1e39, 0.5"), "is beyond single precision");
   EXPECT_ERROR_HAS(bad("float", "0x10"), "is not a number");
   EXPECT_ERROR_HAS(bad("float", "1,5"), "is not a number");
   EXPECT_ERROR_HAS(bad("integer", "1.5"), "integer 'radius': value '1.5' is not an integer");

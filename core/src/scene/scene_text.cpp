@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cctype>
 #include <cmath>
+#include <limits>
 #include <system_error>
 
 namespace spectra::scene {
@@ -44,7 +45,7 @@ bool parse_finite_double(std::string_view token, double& out, std::string& reaso
   double value = 0;
   const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
   if (ec == std::errc::result_out_of_range) {
-    reason = "is out of the range of a double";
+    reason = "is out of the range of a number (|value| <= 3.4e38)";
     return false;
   }
   if (ec != std::errc() || end != s.data() + s.size()) {
@@ -57,6 +58,12 @@ bool parse_finite_double(std::string_view token, double& out, std::string& reaso
   }
   if (std::isinf(value)) {
     reason = "is infinite, expected a finite number";
+    return false;
+  }
+  // The renderer stores scene numbers in float: a larger one would become infinite there, past
+  // every check made on the double.
+  if (std::abs(value) > double(std::numeric_limits<float>::max())) {
+    reason = "is beyond single precision (|value| <= 3.4e38), in which the renderer computes";
     return false;
   }
   out = value;

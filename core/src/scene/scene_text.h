@@ -14,7 +14,8 @@ namespace spectra::scene {
 std::vector<std::string> tokenize_list(std::string_view text);
 
 // Strict decimal parsing: the whole token (surrounding whitespace aside) must be one finite
-// number. On failure returns false and sets `reason` to a phrase such as "is not a number".
+// number within float range (the renderer's precision). On failure returns false and sets
+// `reason` to a phrase such as "is not a number".
 bool parse_finite_double(std::string_view token, double& out, std::string& reason);
 // Integers must fit in ±2^53 so that they survive storage as a double (Property::number).
 bool parse_integer(std::string_view token, int64_t& out, std::string& reason);
