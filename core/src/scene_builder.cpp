@@ -135,6 +135,14 @@ class Builder {
   std::shared_ptr<const Bsdf> build_bsdf(const SceneNode& node) {
     auto cached = bsdfs_.find(&node);
     if (cached != bsdfs_.end()) return cached->second;
+    // The plugins' builders raise SceneErrors naming the parameter; what a factory below them
+    // rejects (std::invalid_argument) still names this node's file and line.
+    std::shared_ptr<const Bsdf> bsdf = at_node(node, [&] { return dispatch_bsdf(node); });
+    bsdfs_[&node] = bsdf;
+    return bsdf;
+  }
+
+  std::shared_ptr<const Bsdf> dispatch_bsdf(const SceneNode& node) {
     std::shared_ptr<const Bsdf> bsdf;
     if (node.type == "diffuse") {
       bsdf = make_diffuse_bsdf(reflectance_texture(node, "reflectance", 0.5f));
@@ -169,12 +177,15 @@ class Builder {
     } else {
       unknown_plugin(node);
     }
-    bsdfs_[&node] = bsdf;
     return bsdf;
   }
 
   // -------------------------------------------------------------------------------- emitters
   std::shared_ptr<Emitter> build_emitter(const SceneNode& node, const Shape* shape) {
+    return at_node(node, [&] { return dispatch_emitter(node, shape); });
+  }
+
+  std::shared_ptr<Emitter> dispatch_emitter(const SceneNode& node, const Shape* shape) {
     if (node.type == "area") {
       if (!shape) fail(node, "an area emitter must be nested in a shape");
       return make_area_emitter(illuminant_property(node, "radiance", 1.0f), shape);

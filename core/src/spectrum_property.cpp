@@ -125,6 +125,16 @@ std::shared_ptr<Spectrum> read(const SceneNode& node, const std::string& name, f
   } else {
     result = make_uniform_spectrum(def);
   }
+  if (role == Role::Illuminant) {
+    // A light cannot emit negative power; it would subtract from the pixels it reaches.
+    for (float l = kLambdaMinNm; l <= kLambdaMaxNm; l += 1) {
+      const float v = result->eval(l);
+      if (!(v >= 0.0f) || !std::isfinite(v))
+        throw SceneError(loc, node.describe() + ": parameter '" + name + "': an emitted spectrum must be finite and " +
+                                  "non-negative over 360-830 nm, got " + std::to_string(v) + " at " +
+                                  std::to_string(int(l)) + " nm");
+    }
+  }
   if (role == Role::Reflectance) {
     const float m = result->max_value();
     if (!(m <= 1.0f + 1e-4f))

@@ -79,6 +79,17 @@ TEST(SceneBuilder, ReflectanceAboveOneIsRefused) {
   EXPECT_NE(e.find("[0, 1]"), std::string::npos) << e;
 }
 
+TEST(SceneBuilder, NegativeEmissionIsRefused) {
+  for (const std::string& emitter :
+       {std::string("<emitter type=\"constant\">\n<float name=\"radiance\" value=\"-1\"/></emitter>"),
+        std::string("<emitter type=\"point\">\n<spectrum name=\"intensity\" value=\"400:1, 600:-0.5, 800:1\"/></emitter>"),
+        std::string("<shape type=\"sphere\"><emitter type=\"area\">\n<float name=\"radiance\" value=\"-2\"/></emitter></shape>")}) {
+    const std::string e = build_error(wrap(emitter));
+    EXPECT_NE(e.find("bad.xml:6"), std::string::npos) << e;
+    EXPECT_NE(e.find("must be finite and non-negative over 360-830 nm"), std::string::npos) << e;
+  }
+}
+
 TEST(SceneBuilder, AreaEmitterOutsideShapeIsRefused) {
   EXPECT_NE(build_error(wrap("<emitter type=\"area\"/>")).find("nested in a shape"), std::string::npos);
 }
