@@ -65,9 +65,13 @@ struct StackState {
   v = {b_new, c_new};
 }
 
-// A layer with k = 0 and N² − n₀² sin²θ₀ > 0 in every lane (radicand > 0, real).
-[[gnu::always_inline]] inline void apply_lossless(StackState& st, D4 n, D4 radicand,
-                                                  D4 d_over_lambda) {
+// A layer with k = 0 and N² − n₀² sin²θ₀ > 0 in every lane (radicand > 0, real): its matrix
+// [[cos δ, −i b], [−i c, cos δ]] for s and p.
+struct RealLayer {
+  D4 cos_delta, b_s, c_s, b_p, c_p;
+};
+
+[[gnu::always_inline]] inline RealLayer real_layer(D4 n, D4 radicand, D4 d_over_lambda) {
   const D4 y = lanes::sqrt(radicand);
   D4 sin_delta, cos_delta;
   // δ = 2π (d/λ) N cosθ is 4 (d/λ) N cosθ quarter turns (4× is exact).
@@ -76,8 +80,12 @@ struct StackState {
   // One division for 1/Y_s = n²·inv and 1/n² = Y_s·inv (Y_p = Y_s / n²).
   const D4 inv = 1.0 / (y * n2);
   const D4 b_s = sin_delta * (n2 * inv), c_s = y * sin_delta;
-  apply_real(st.s, cos_delta, b_s, c_s);
-  apply_real(st.p, cos_delta, b_s * n2, c_s * (y * inv));
+  return {cos_delta, b_s, c_s, b_s * n2, c_s * (y * inv)};
+}
+
+[[gnu::always_inline]] inline void apply_lossless(StackState& st, const RealLayer& l) {
+  apply_real(st.s, l.cos_delta, l.b_s, l.c_s);
+  apply_real(st.p, l.cos_delta, l.b_p, l.c_p);
 }
 
 // Any other layer: the scaled complex matrix of optics_detail::layer_phase and layer_matrix.
@@ -133,15 +141,35 @@ PolarizedRTLanes evaluate(D4 cos_theta_i, D4 eta_ambient, const MultilayerLanesL
   const D4 zero = broadcast(0.0), one = broadcast(1.0);
   StackState st{{{one, zero}, y_sub_s}, {{one, zero}, y_sub_p}, one};
   const D4 inv_lambda = 1.0 / wavelength_nm;
-  for (std::size_t j = count; j-- > 0;) {
-    const MultilayerLanesLayer& l = layers[j];
+  // Each layer's chain (radicand → √ → phase → sincos → matrix) is long, and the processor's
+  // window holds about one layer: two lossless layers are computed side by side, so that their
+  // chains overlap, and then applied in order.
+  std::size_t j = count;
+  while (j > 0) {
+    const MultilayerLanesLayer& l = layers[j - 1];
     const D4 n = lanes::load(l.n), k = lanes::load(l.k);
     const D4 d_over_lambda = lanes::load(l.thickness_nm) * inv_lambda;
     const C4 radicand = n_cos_theta_squared({n, k}, eta_ambient, n_cos0);
-    if (lanes::any((k != 0.0) | (radicand.re <= 0.0)))
+    if (lanes::any((k != 0.0) | (radicand.re <= 0.0))) {
       st = apply_general(st, {n, k}, radicand, d_over_lambda);
-    else
-      apply_lossless(st, n, radicand.re, d_over_lambda);
+      --j;
+      continue;
+    }
+    if (j >= 2) {
+      const MultilayerLanesLayer& l2 = layers[j - 2];
+      const D4 n2 = lanes::load(l2.n), k2 = lanes::load(l2.k);
+      const D4 radicand2 = n_cos_theta_squared({n2, k2}, eta_ambient, n_cos0).re;
+      if (!lanes::any((k2 != 0.0) | (radicand2 <= 0.0))) {
+        const RealLayer a = real_layer(n, radicand.re, d_over_lambda);
+        const RealLayer b = real_layer(n2, radicand2, lanes::load(l2.thickness_nm) * inv_lambda);
+        apply_lossless(st, a);
+        apply_lossless(st, b);
+        j -= 2;
+        continue;
+      }
+    }
+    apply_lossless(st, real_layer(n, radicand.re, d_over_lambda));
+    --j;
   }
   PolarizedRTLanes out;
   channel(st.s, n_cos0, y_sub_s.re, st.transmitted_phase, out.R_s, out.T_s);
