@@ -126,11 +126,13 @@ PolarizedAmplitudes<long double> multilayer_amplitudes(long double cos_theta_i,
 //
 //   | cost, ns per call, 4 wavelengths (one stack each) | 4 × float | multilayer_lanes |
 //   |---------------------------------------------------|-----------|------------------|
-//   | 5 layers over glass                               |   3691    |       280        |
-//   | 14 layers over glass                              |   9031    |       661        |
-//   | 14 layers, the TiO2 ones absorbing (k = 0.02)     |   9486    |      1298        |
+//   | 5 layers over glass                               |   3673    |       251        |
+//   | 14 layers over glass                              |   9023    |       583        |
+//   | 14 layers, the TiO2 ones absorbing (k = 0.02)     |   9467    |      1252        |
 //
-// The multilayer BSDF uses it for all four hero wavelengths (core/src/bsdfs/multilayer.cpp).
+// (one wavelength of TransferMatrixStack<double> costs ~500 ns for 5 layers: 2048 ns for
+// prepare + 4 wavelengths.) The multilayer BSDF uses it for all four hero wavelengths
+// (core/src/bsdfs/multilayer.cpp).
 struct alignas(32) MultilayerLanesLayer {
   double n[kAiryLanes], k[kAiryLanes];  // layer index n + ik per lane, k ≥ 0
   double thickness_nm[kAiryLanes];      // ≥ 0
