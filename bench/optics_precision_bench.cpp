@@ -147,7 +147,8 @@ void stack_precision() {
   std::vector<double> cosines;
   for (int deg = 0; deg <= 90; deg += 5) cosines.push_back(std::sin((90 - deg) * kPi / 180));
   cosines.push_back(std::cos(89.9 * kPi / 180));
-  cosines.push_back(std::cos(std::asin(1.46 / 2.35)));  // the SiO2 layers' critical angle from n0 = 2.35
+  // The SiO2 layers' critical angle from the ambient n0 = 2.35.
+  cosines.push_back(std::cos(std::asin(1.46 / 2.35)));
   std::printf("precision of stacks: max over R_s, R_p, T_s, T_p of |value - long double "
               "multilayer|, 3 variable layers x 2 losses x 3 substrates x %zu angles x 5 "
               "wavelengths x 2 ambients\n", cosines.size());
@@ -164,7 +165,8 @@ void stack_precision() {
               for (double lambda : {360.0, 450.0, 550.0, 650.0, 830.0}) {
                 std::vector<FilmLayer<double>> d(count);
                 for (int j = 0; j < count; ++j)
-                  d[j] = j % 2 ? FilmLayer<double>{{1.46, 0}, 94} : FilmLayer<double>{{2.35, absorbing ? 0.02 : 0.0}, 58};
+                  d[j] = j % 2 ? FilmLayer<double>{{1.46, 0}, 94}
+                               : FilmLayer<double>{{2.35, absorbing ? 0.02 : 0.0}, 58};
                 d[count / 2] = {var, 300};
                 std::vector<FilmLayer<LD>> ld;
                 std::vector<FilmLayer<float>> f;
@@ -178,7 +180,8 @@ void stack_precision() {
                     lanes[j].thickness_nm[i] = d[j].thickness_nm;
                   }
                 }
-                const auto ref = multilayer(LD(c), LD(n0), ld.data(), count, std::complex<LD>(sub), LD(lambda));
+                const auto ref = multilayer(LD(c), LD(n0), ld.data(), count,
+                                            std::complex<LD>(sub), LD(lambda));
                 e_double.add(worst(multilayer(c, n0, d.data(), count, sub, lambda), ref));
                 e_float.add(worst(multilayer(float(c), float(n0), f.data(), count,
                                              std::complex<float>(sub), float(lambda)), ref));
@@ -191,7 +194,8 @@ void stack_precision() {
                   in.wavelength_nm[i] = lambda + 50 * i;
                 }
                 const PolarizedRTLanes l = multilayer_lanes(in, lanes.data(), count);
-                e_lanes.add(worst(PolarizedRT<double>{l.R_s[0], l.R_p[0], l.T_s[0], l.T_p[0]}, ref));
+                const PolarizedRT<double> lane0{l.R_s[0], l.R_p[0], l.T_s[0], l.T_p[0]};
+                e_lanes.add(worst(lane0, ref));
               }
     auto row = [&](const char* what, Errors& e) {
       const std::string name = std::string(what) + ", " + std::to_string(count) + " layers";
@@ -382,10 +386,12 @@ void cost_round(int n, const std::vector<float>& cosines, const std::vector<floa
   const auto bragg_float = [&](int i, int count, float k) {
     FilmLayer<float> layers[14];
     for (int j = 0; j < count; ++j)
-      layers[j] = j % 2 ? FilmLayer<float>{{1.46f, 0.0f}, 94.0f} : FilmLayer<float>{{2.35f, k}, 58.0f};
+      layers[j] = j % 2 ? FilmLayer<float>{{1.46f, 0.0f}, 94.0f}
+                        : FilmLayer<float>{{2.35f, k}, 58.0f};
     layers[0] = {{film_n[i], k}, thickness[i]};
     float sum = 0;
-    for (int w = 0; w < 4; ++w) sum += multilayer(cosines[i], 1.0f, layers, count, {1.5f, 0.0f}, lambda[i] + 117.5f * w).R();
+    for (int w = 0; w < 4; ++w)
+      sum += multilayer(cosines[i], 1.0f, layers, count, {1.5f, 0.0f}, lambda[i] + 117.5f * w).R();
     return sum;
   };
   const auto bragg_lanes = [&](int i, int count, double k) {
@@ -407,11 +413,18 @@ void cost_round(int n, const std::vector<float>& cosines, const std::vector<floa
     const PolarizedRTLanes f = multilayer_lanes(in, layers, count);
     return float(f.R_s[0] + f.R_p[1] + f.R_s[2] + f.R_p[3]);
   };
-  time_it("4 x multilayer float, 5 layers", n, [&](int i) { return bragg_float(i, 5, 0.0f); });
-  time_it("multilayer_lanes: 4 wavelengths, 5 layers", n, [&](int i) { return bragg_lanes(i, 5, 0.0); });
-  time_it("4 x multilayer float, 14 layers", n, [&](int i) { return bragg_float(i, 14, 0.0f); });
-  time_it("multilayer_lanes: 4 wavelengths, 14 layers", n, [&](int i) { return bragg_lanes(i, 14, 0.0); });
-  time_it("4 x multilayer float, 14 layers, absorbing (k=0.02)", n,
+  // The float rows over an eighth of the inputs: at ~9 µs a call they would otherwise take most
+  // of the bench's time.
+  const int n_slow = n / 8;
+  time_it("4 x multilayer float, 5 layers", n_slow,
+          [&](int i) { return bragg_float(i, 5, 0.0f); });
+  time_it("multilayer_lanes: 4 wavelengths, 5 layers", n,
+          [&](int i) { return bragg_lanes(i, 5, 0.0); });
+  time_it("4 x multilayer float, 14 layers", n_slow,
+          [&](int i) { return bragg_float(i, 14, 0.0f); });
+  time_it("multilayer_lanes: 4 wavelengths, 14 layers", n,
+          [&](int i) { return bragg_lanes(i, 14, 0.0); });
+  time_it("4 x multilayer float, 14 layers, absorbing (k=0.02)", n_slow,
           [&](int i) { return bragg_float(i, 14, 0.02f); });
   time_it("multilayer_lanes: 4 wavelengths, 14 layers, absorbing", n,
           [&](int i) { return bragg_lanes(i, 14, 0.02); });

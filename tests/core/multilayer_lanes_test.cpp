@@ -222,8 +222,9 @@ TEST(MultilayerLanes, MatchesTheScalarStackOnRandomHardStacks) {
                   std::isfinite(got.T_p))
           << "call " << call << " lane " << i;
       const auto& s = c[i];
-      const PolarizedRT<double> ref_double = TransferMatrixStack<double>(
-          s.cos_theta, s.eta_ambient, s.layers.data(), s.layers.size(), s.substrate)(s.wavelength_nm);
+      const TransferMatrixStack<double> scalar(s.cos_theta, s.eta_ambient, s.layers.data(),
+                                               s.layers.size(), s.substrate);
+      const PolarizedRT<double> ref_double = scalar(s.wavelength_nm);
       const PolarizedRT<LD> ref_ld = long_double(s);
       const double e_double = max_difference(got, ref_double), e_ld = max_difference(got, ref_ld);
       worst_double = std::max(worst_double, e_double);
@@ -258,7 +259,9 @@ TEST(MultilayerLanes, MatchesTheScalarStackOnRandomHardStacks) {
     }
   }
   std::sort(errors_ld.begin(), errors_ld.end());
-  const auto quantile = [&](double q) { return errors_ld[std::size_t(q * (errors_ld.size() - 1))]; };
+  const auto quantile = [&](double q) {
+    return errors_ld[std::size_t(q * double(errors_ld.size() - 1))];
+  };
   std::printf("%d lanes (%d calls of four lossless, propagating stacks), 0-20 layers: max |lanes - "
               "TransferMatrixStack<double>| = %.3g; |lanes - multilayer<long double>| median %.3g, "
               "p99 %.3g, max %.3g over R_s, R_p, T_s, T_p; %d lanes beyond 1e-12 within the "
@@ -347,7 +350,8 @@ TEST(MultilayerLanes, Expm1MatchesLibm) {
       ASSERT_NEAR(e[j], ref, 1e-15 * std::abs(ref)) << x[j];
     }
   }
-  const lanes::D4 e = lanes::expm1_nonpositive(lanes::D4{0.0, -0.34657359027997264, -800.0, -1e-300});
+  const lanes::D4 e =
+      lanes::expm1_nonpositive(lanes::D4{0.0, -0.34657359027997264, -800.0, -1e-300});
   EXPECT_EQ(e[0], 0.0);
   EXPECT_NEAR(e[1], std::expm1(-0.34657359027997264), 1e-16);
   EXPECT_EQ(e[2], -1.0);

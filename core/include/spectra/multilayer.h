@@ -143,7 +143,7 @@ struct alignas(32) MultilayerLanesInput {
   double substrate_n[kAiryLanes], substrate_k[kAiryLanes];  // substrate index n + ik
   double wavelength_nm[kAiryLanes];  // vacuum wavelength (> 0)
 };
-PolarizedRTLanes multilayer_lanes(const MultilayerLanesInput& in, const MultilayerLanesLayer* layers,
-                                  std::size_t count);
+PolarizedRTLanes multilayer_lanes(const MultilayerLanesInput& in,
+                                  const MultilayerLanesLayer* layers, std::size_t count);
 
 }  // namespace spectra

@@ -91,7 +91,8 @@ struct RealLayer {
 // Any other layer: the scaled complex matrix of optics_detail::layer_phase and layer_matrix.
 // Inlined, like the lossless layer: out of line, the state would live in memory through the whole
 // loop (by reference) or be copied per call (by value), either costing more than the code size.
-[[gnu::always_inline]] inline StackState apply_general(StackState st, C4 ior, C4 radicand, D4 d_over_lambda) {
+[[gnu::always_inline]] inline StackState apply_general(StackState st, C4 ior, C4 radicand,
+                                                       D4 d_over_lambda) {
   const C4 y = lanes::sqrt_upper(radicand);  // N cosθ, Im ≥ 0
   const D4 kd = optics_detail::kTwoPi<double> * d_over_lambda;
   const D4 im_delta = kd * y.im;  // ≥ 0
@@ -108,7 +109,8 @@ struct RealLayer {
   const C4 em1{lanes::expm1_nonpositive(z.re) * (1.0 - two_s2) - two_s2,
                (magnitude * magnitude) * (2.0 * s * c)};
   const C4 ratio = lanes::div(em1, {select(z_zero, broadcast(1.0), z.re), z.im});
-  const C4 sin_over_y{select(z_zero, kd, kd * ratio.re), select(z_zero, broadcast(0.0), kd * ratio.im)};
+  const C4 sin_over_y{select(z_zero, kd, kd * ratio.re),
+                      select(z_zero, broadcast(0.0), kd * ratio.im)};
   const C4 diagonal = broadcast(0.5) * (broadcast(1.0) + e_2i_delta);
   const C4 n2 = ior * ior, y2 = y * y;
   // s: sin δ/Y = sin_over_y, Y sin δ = Y²·sin_over_y; p (Y_p = Y/N²): N²·sin_over_y and
@@ -179,14 +181,14 @@ PolarizedRTLanes evaluate(D4 cos_theta_i, D4 eta_ambient, const MultilayerLanesL
 
 }  // namespace
 
-PolarizedRTLanes multilayer_lanes(D4 cos_theta_i, D4 eta_ambient, const MultilayerLanesLayer* layers,
-                                  std::size_t count, D4 substrate_n, D4 substrate_k,
-                                  D4 wavelength_nm) {
+PolarizedRTLanes multilayer_lanes(D4 cos_theta_i, D4 eta_ambient,
+                                  const MultilayerLanesLayer* layers, std::size_t count,
+                                  D4 substrate_n, D4 substrate_k, D4 wavelength_nm) {
   return evaluate(cos_theta_i, eta_ambient, layers, count, substrate_n, substrate_k, wavelength_nm);
 }
 
-PolarizedRTLanes multilayer_lanes(const MultilayerLanesInput& in, const MultilayerLanesLayer* layers,
-                                  std::size_t count) {
+PolarizedRTLanes multilayer_lanes(const MultilayerLanesInput& in,
+                                  const MultilayerLanesLayer* layers, std::size_t count) {
   using lanes::load;
   return evaluate(load(in.cos_theta_i), load(in.eta_ambient), layers, count, load(in.substrate_n),
                   load(in.substrate_k), load(in.wavelength_nm));
