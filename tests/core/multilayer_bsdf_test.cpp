@@ -3,17 +3,23 @@
 // the bare dielectric (fresnel.h); a quarter-wave Bragg mirror reaches the closed form
 // R = ((n0 − Y)/(n0 + Y))², Y = (nH/nL)^(2N) nS (Macleod, Thin-Film Optical Filters, §5.1, from
 // the admittance n²/Y of each quarter-wave layer); R + T = 1 for lossless stacks; transmission
-// reciprocity through an absorbing asymmetric free-standing stack; a furnace; the errors.
+// reciprocity through an absorbing asymmetric free-standing stack; a furnace; the errors. And the
+// term's four-lane glue against the scalar long double stack, wavelength by wavelength.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "film_bsdf_helpers.h"
 #include "render_helpers.h"
 #include "spectra/bsdfs/dielectric.h"
 #include "spectra/bsdfs/multilayer.h"
 #include "spectra/bsdfs/thinfilm.h"
+#include "spectra/ior.h"
+#include "spectra/multilayer.h"
+#include "spectra/ray.h"
 
 namespace spectra {
 namespace {
@@ -28,6 +34,67 @@ std::string layer(double ior, double thickness, double k = 0) {
          std::to_string(thickness) + R"("/><float name="k" value=")" + std::to_string(k) + R"("/></bsdf>)";
 }
 const std::string kGlass = R"(<bsdf type="dielectric"><float name="int_ior" value="1.52"/></bsdf>)";
+
+// The term evaluates its four hero wavelengths in one four-lane call (multilayer_lanes): each
+// wavelength must be what multilayer<long double> gives for that wavelength alone, with the
+// stack's indices at it (rounded to float, as the term takes them), in order from the exterior,
+// or reversed from inside the substrate. Dispersive and constant layers, a dispersive exterior, a
+// repeated layer sharing one index spectrum, absorption, a gold-like substrate from outside.
+TEST(Multilayer, TermMatchesTheScalarStackAtEachWavelength) {
+  using LD = long double;
+  const auto tio2 = make_cauchy(2.2, 3.0e4), sio2 = make_sellmeier({0.6961663, 0.4079426, 0.8974794},
+                                                                   {0.0046791, 0.0135121, 97.934});
+  const auto constant = make_constant(1.9);
+  std::vector<StackLayer> stack;
+  for (int r = 0; r < 3; ++r) {
+    stack.push_back({tio2, 0.0f, 58.0f});
+    stack.push_back({sio2, 0.0f, 94.0f});
+  }
+  stack.push_back({constant, 0.04f, 130.0f});
+  stack.push_back({tio2, 0.0f, 0.0f});
+  const auto ext = make_cauchy(1.33, 3.1e3);
+  const auto term = make_multilayer_term(ext, stack);
+  const SurfaceInteraction si{};
+  double worst = 0;
+  int checked = 0;
+  for (float u : {0.05f, 0.37f, 0.81f}) {
+    const SampledWavelengths w = SampledWavelengths::sample(u);
+    for (bool inside : {false, true}) {
+      for (float cos_theta : {1.0f, 0.8f, 0.45f, 0.1f, 0.0f}) {
+        SampledSpectrum n_sub, k_sub;
+        for (int i = 0; i < kNumWavelengths; ++i) {
+          n_sub[i] = 1.52f + 0.01f * float(i);
+          k_sub[i] = inside ? 0.0f : 2.9f;
+        }
+        const FresnelRT f = term->eval(inside ? -cos_theta : cos_theta, n_sub, k_sub, w, si);
+        for (int i = 0; i < kNumWavelengths; ++i) {
+          const float lambda = w.lambda_nm(i);
+          std::vector<FilmLayer<LD>> layers;
+          for (const StackLayer& l : stack)
+            layers.push_back({{LD(float(l.ior->eta(lambda))), LD(l.k)}, LD(l.thickness_nm)});
+          const LD n_ext = float(ext->eta(lambda));
+          PolarizedRT<LD> ref;
+          if (inside) {
+            std::reverse(layers.begin(), layers.end());
+            ref = multilayer(LD(cos_theta), LD(n_sub[i]), layers.data(), layers.size(),
+                             std::complex<LD>(n_ext, 0), LD(lambda));
+          } else {
+            ref = multilayer(LD(cos_theta), n_ext, layers.data(), layers.size(),
+                             std::complex<LD>(n_sub[i], k_sub[i]), LD(lambda));
+          }
+          const double e =
+              double(std::max(std::abs(LD(f.R[i]) - ref.R()), std::abs(LD(f.T[i]) - ref.T())));
+          worst = std::max(worst, std::isfinite(e) ? e : 1.0);
+          EXPECT_LE(e, 1e-6) << "u " << u << (inside ? " inside" : " outside") << " cos " << cos_theta
+                             << " lambda " << lambda;
+          ++checked;
+        }
+      }
+    }
+  }
+  std::printf("multilayer term vs multilayer<long double> per wavelength: %d values, max |R, T "
+              "difference| %.3g\n", checked, worst);
+}
 
 TEST(Multilayer, OneLayerEqualsThinFilm) {
   const auto ml = bsdf_from(R"(<bsdf type="multilayer">)" + layer(1.38, 412) + kGlass + "</bsdf>");
