@@ -126,11 +126,11 @@ PolarizedAmplitudes<long double> multilayer_amplitudes(long double cos_theta_i,
 //
 //   | cost, ns per call, 4 wavelengths (one stack each) | 4 × float | multilayer_lanes |
 //   |---------------------------------------------------|-----------|------------------|
-//   | 5 layers over glass                               |   3673    |       251        |
-//   | 14 layers over glass                              |   9023    |       583        |
-//   | 14 layers, the TiO2 ones absorbing (k = 0.02)     |   9467    |      1252        |
+//   | 5 layers over glass                               |   3671    |       251        |
+//   | 14 layers over glass                              |   8995    |       572        |
+//   | 14 layers, the TiO2 ones absorbing (k = 0.02)     |   9433    |      1183        |
 //
-// (one wavelength of TransferMatrixStack<double> costs ~500 ns for 5 layers: 2048 ns for
+// (one wavelength of TransferMatrixStack<double> costs ~500 ns for 5 layers: 2057 ns for
 // prepare + 4 wavelengths.) The multilayer BSDF uses it for all four hero wavelengths
 // (core/src/bsdfs/multilayer.cpp).
 struct alignas(32) MultilayerLanesLayer {

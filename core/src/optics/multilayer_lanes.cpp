@@ -88,11 +88,14 @@ struct RealLayer {
   apply_real(st.p, l.cos_delta, l.b_p, l.c_p);
 }
 
-// Any other layer: the scaled complex matrix of optics_detail::layer_phase and layer_matrix.
-// Inlined, like the lossless layer: out of line, the state would live in memory through the whole
-// loop (by reference) or be copied per call (by value), either costing more than the code size.
-[[gnu::always_inline]] inline StackState apply_general(StackState st, C4 ior, C4 radicand,
-                                                       D4 d_over_lambda) {
+// Any other layer: the scaled complex matrix of optics_detail::layer_phase and layer_matrix,
+// [[diagonal, −i a12], [−i a21, diagonal]] for s and p, and |e^{iδ}|².
+struct ComplexLayer {
+  C4 diagonal, a12_s, a21_s, a12_p, a21_p;
+  D4 magnitude2;
+};
+
+[[gnu::always_inline]] inline ComplexLayer complex_layer(C4 ior, C4 radicand, D4 d_over_lambda) {
   const C4 y = lanes::sqrt_upper(radicand);  // N cosθ, Im ≥ 0
   const D4 kd = optics_detail::kTwoPi<double> * d_over_lambda;
   const D4 im_delta = kd * y.im;  // ≥ 0
@@ -111,14 +114,51 @@ struct RealLayer {
   const C4 ratio = lanes::div(em1, {select(z_zero, broadcast(1.0), z.re), z.im});
   const C4 sin_over_y{select(z_zero, kd, kd * ratio.re),
                       select(z_zero, broadcast(0.0), kd * ratio.im)};
-  const C4 diagonal = broadcast(0.5) * (broadcast(1.0) + e_2i_delta);
   const C4 n2 = ior * ior, y2 = y * y;
   // s: sin δ/Y = sin_over_y, Y sin δ = Y²·sin_over_y; p (Y_p = Y/N²): N²·sin_over_y and
   // (Y²/N²)·sin_over_y.
-  apply_complex(st.s, diagonal, sin_over_y, y2 * sin_over_y);
-  apply_complex(st.p, diagonal, n2 * sin_over_y, lanes::div(y2, n2) * sin_over_y);
-  st.transmitted_phase = st.transmitted_phase * (magnitude * magnitude);
-  return st;
+  return {broadcast(0.5) * (broadcast(1.0) + e_2i_delta),
+          sin_over_y,
+          y2 * sin_over_y,
+          n2 * sin_over_y,
+          lanes::div(y2, n2) * sin_over_y,
+          magnitude * magnitude};
+}
+
+[[gnu::always_inline]] inline void apply_layer(StackState& st, const ComplexLayer& l) {
+  apply_complex(st.s, l.diagonal, l.a12_s, l.a21_s);
+  apply_complex(st.p, l.diagonal, l.a12_p, l.a21_p);
+  st.transmitted_phase = st.transmitted_phase * l.magnitude2;
+}
+[[gnu::always_inline]] inline void apply_layer(StackState& st, const RealLayer& l) {
+  apply_lossless(st, l);
+}
+
+// One layer as it comes: its index, thickness in wavelengths and radicand, and which form it takes.
+struct LayerInput {
+  C4 ior, radicand;
+  D4 d_over_lambda;
+  bool general;  // absorbing or not propagating in some lane
+};
+
+template <bool General>
+[[gnu::always_inline]] inline auto layer_form(const LayerInput& in) {
+  if constexpr (General)
+    return complex_layer(in.ior, in.radicand, in.d_over_lambda);
+  else
+    return real_layer(in.ior.re, in.radicand.re, in.d_over_lambda);
+}
+
+// Two consecutive layers, a then b (from the substrate side), computed side by side so that
+// their chains overlap, then applied in order. Everything is inlined in the loop below: out of
+// line, the state would live in memory (by reference) or be copied per call (by value).
+template <bool GeneralA, bool GeneralB>
+[[gnu::always_inline]] inline void apply_pair(StackState& st, const LayerInput& a,
+                                              const LayerInput& b) {
+  const auto form_a = layer_form<GeneralA>(a);
+  const auto form_b = layer_form<GeneralB>(b);
+  apply_layer(st, form_a);
+  apply_layer(st, form_b);
 }
 
 // R and T of one polarisation from [B, C], as optics_detail::channel_from_matrix: y₀B + C = 0
@@ -144,34 +184,30 @@ PolarizedRTLanes evaluate(D4 cos_theta_i, D4 eta_ambient, const MultilayerLanesL
   StackState st{{{one, zero}, y_sub_s}, {{one, zero}, y_sub_p}, one};
   const D4 inv_lambda = 1.0 / wavelength_nm;
   // Each layer's chain (radicand → √ → phase → sincos → matrix) is long, and the processor's
-  // window holds about one layer: two lossless layers are computed side by side, so that their
-  // chains overlap, and then applied in order.
+  // window holds about one layer: layers are computed two at a time, side by side (apply_pair).
+  const auto input = [&](std::size_t at) {
+    const MultilayerLanesLayer& l = layers[at];
+    LayerInput in;
+    in.ior = {lanes::load(l.n), lanes::load(l.k)};
+    in.d_over_lambda = lanes::load(l.thickness_nm) * inv_lambda;
+    in.radicand = n_cos_theta_squared(in.ior, eta_ambient, n_cos0);
+    in.general = lanes::any((in.ior.im != 0.0) | (in.radicand.re <= 0.0));
+    return in;
+  };
   std::size_t j = count;
-  while (j > 0) {
-    const MultilayerLanesLayer& l = layers[j - 1];
-    const D4 n = lanes::load(l.n), k = lanes::load(l.k);
-    const D4 d_over_lambda = lanes::load(l.thickness_nm) * inv_lambda;
-    const C4 radicand = n_cos_theta_squared({n, k}, eta_ambient, n_cos0);
-    if (lanes::any((k != 0.0) | (radicand.re <= 0.0))) {
-      st = apply_general(st, {n, k}, radicand, d_over_lambda);
-      --j;
-      continue;
-    }
-    if (j >= 2) {
-      const MultilayerLanesLayer& l2 = layers[j - 2];
-      const D4 n2 = lanes::load(l2.n), k2 = lanes::load(l2.k);
-      const D4 radicand2 = n_cos_theta_squared({n2, k2}, eta_ambient, n_cos0).re;
-      if (!lanes::any((k2 != 0.0) | (radicand2 <= 0.0))) {
-        const RealLayer a = real_layer(n, radicand.re, d_over_lambda);
-        const RealLayer b = real_layer(n2, radicand2, lanes::load(l2.thickness_nm) * inv_lambda);
-        apply_lossless(st, a);
-        apply_lossless(st, b);
-        j -= 2;
-        continue;
-      }
-    }
-    apply_lossless(st, real_layer(n, radicand.re, d_over_lambda));
-    --j;
+  for (; j >= 2; j -= 2) {
+    const LayerInput a = input(j - 1), b = input(j - 2);
+    if (a.general)
+      b.general ? apply_pair<true, true>(st, a, b) : apply_pair<true, false>(st, a, b);
+    else
+      b.general ? apply_pair<false, true>(st, a, b) : apply_pair<false, false>(st, a, b);
+  }
+  if (j == 1) {
+    const LayerInput a = input(0);
+    if (a.general)
+      apply_layer(st, layer_form<true>(a));
+    else
+      apply_layer(st, layer_form<false>(a));
   }
   PolarizedRTLanes out;
   channel(st.s, n_cos0, y_sub_s.re, st.transmitted_phase, out.R_s, out.T_s);

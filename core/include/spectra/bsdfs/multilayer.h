@@ -8,9 +8,9 @@
 //
 // Cost: the four hero wavelengths are the four lanes of one transfer-matrix evaluation in double
 // (multilayer_lanes, multilayer.h), dispersive layers or not, converted to float at the end; a
-// 14-layer Bragg mirror over glass costs 633 ns per BSDF sample, 14× a bare `dielectric` sample
-// (it was 9363 ns, 207×, with one float evaluation per wavelength; bench/README.md): ~40 ns per
-// lossless layer and ~140 ns per absorbing one (optics_precision_bench).
+// 14-layer Bragg mirror over glass costs 638 ns per BSDF sample, 14× a bare `dielectric` sample
+// (it was 9313 ns, 205×, with one float evaluation per wavelength; bench/README.md): ~40 ns per
+// lossless layer and ~130 ns per absorbing one (optics_precision_bench).
 //
 // Syntax. Mitsuba's grammar has no free-form child elements, only objects (`bsdf`, `texture`, ...)
 // and properties, so each layer is a nested `<bsdf type="layer">` node, valid only inside a
