@@ -220,20 +220,6 @@ void matrix_form_lanes(const LaneSetup& L, C4 film_n_cos, C4 substrate_n_cos, M4
   }
 }
 
-// sin(πq/2) and cos(πq/2), with the scalar functions for the lanes beyond the range of
-// lanes::sincos_quarter_turns (a film index above 1e12), reduced exactly by fmod first.
-// Inlined: passed by reference through memory, the four-wide results would cost a round trip.
-[[gnu::always_inline]] inline void sincos_quarter_turns_any(D4 q, D4& sin_x, D4& cos_x) {
-  lanes::sincos_quarter_turns(q, sin_x, cos_x);
-  if (!lanes::any(lanes::abs(q) > lanes::kSincosMaxQuarterTurns)) return;
-  for (int i = 0; i < kAiryLanes; ++i)
-    if (std::abs(q[i]) > lanes::kSincosMaxQuarterTurns) {
-      const double angle = std::fmod(q[i], 4.0) * (optics_detail::kTwoPi<double> / 4);
-      sin_x[i] = std::sin(angle);
-      cos_x[i] = std::cos(angle);
-    }
-}
-
 // R = |U + V e|²/|den|², T = T_numerator |e^{iδ}|²/|den|² for both polarisations (den = P + Q e,
 // e = e^{2iδ}), from num2 = |U + V e|² and den2 = |den|², with one division. Near 0/0 lanes
 // (den2 ≤ near_singular) are left to matrix_form_lanes; their den2 is replaced by 1 so that
@@ -277,7 +263,7 @@ PolarizedRTLanes lossless_lanes(const LaneSetup& L) {
       prepare_real(L.c0 * (n1_2 * n2_2), L.eta0 * (film_n_cos * n2_2), L.eta0 * (substrate_n_cos * n1_2))};
   // 2δ = 4π (d/λ) N₁cosθ₁ is 8 (d/λ) N₁cosθ₁ quarter turns (8× is exact).
   D4 sin_2delta, cos_2delta;
-  sincos_quarter_turns_any(8.0 * L.d_over_lambda * film_n_cos, sin_2delta, cos_2delta);
+  lanes::sincos_quarter_turns_unbounded(8.0 * L.d_over_lambda * film_n_cos, sin_2delta, cos_2delta);
   // |x + y e^{2iδ}|² with real x, y: (x + y cos 2δ)² + (y sin 2δ)², not expanded, whose
   // rounding would grow with the square of the cancellation in a near 0/0 denominator.
   D4 num2[2], den2[2], T_numerator[2], near_singular[2];
@@ -330,7 +316,7 @@ ComplexChannelLanes prepare_complex(C4 y0, C4 y1, C4 y2, D4 T_numerator) {
   // e^{iδ}, δ = k₀d N₁cosθ₁ (Im δ ≥ 0, so |e^{iδ}| ≤ 1).
   const C4 delta = L.kd * film_n_cos;
   D4 sin_delta, cos_delta;
-  sincos_quarter_turns_any(4.0 * L.d_over_lambda * film_n_cos.re, sin_delta, cos_delta);
+  lanes::sincos_quarter_turns_unbounded(4.0 * L.d_over_lambda * film_n_cos.re, sin_delta, cos_delta);
   const D4 magnitude =
       lanes::any(delta.im != 0.0) ? lanes::exp_nonpositive(-delta.im) : lanes::broadcast(1.0);
   const C4 e_i_delta{magnitude * cos_delta, magnitude * sin_delta};
