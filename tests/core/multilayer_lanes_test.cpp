@@ -8,7 +8,7 @@
 //   the phases (and, against long double, of the angle) move there;
 // - the Airy sum (airy_film_lanes, AiryFilm<double>: another algorithm) for one layer;
 // - the bare Fresnel interface for no layer, and energy conservation of lossless stacks.
-// And lanes::expm1_nonpositive, which the absorbing layers use, against libm.
+// (lanes::expm1_nonpositive, which the absorbing layers use, is checked in lanes_math_test.)
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -18,6 +18,7 @@
 #include <random>
 #include <vector>
 
+#include "core/hard_incidence.h"
 #include "core/tmm_reference_cases.h"
 #include "optics/lanes.h"
 #include "spectra/complex_fresnel.h"
@@ -159,22 +160,10 @@ class HardStacks {
     if (sub_kind == 3) c.substrate = {uniform(1.0, c.eta_ambient), 0.0};      // TIR possible
     if (sub_kind == 4) c.substrate = count ? c.layers.back().ior : C(1.5, 0.0);
     const int angle_kind = pick_int(0, 8);
-    c.cos_theta = uniform(0, 1);
-    if (angle_kind == 1) c.cos_theta = 1.0;
-    if (angle_kind == 2) c.cos_theta = pick({0.0, std::cos(89.9 * kPi / 180), std::cos(kPi / 2)});
-    if (angle_kind == 3) c.cos_theta = std::pow(10.0, uniform(-12, -2));
-    if (angle_kind == 4 || angle_kind == 5) {
-      // The critical angle of one layer or of the substrate, exactly or just around it.
-      const double target = angle_kind == 4 && count
-                                ? c.layers[pick_int(0, int(count) - 1)].ior.real()
-                                : c.substrate.real();
-      const double ratio = target / c.eta_ambient;
-      if (ratio < 1) {
-        c.cos_theta = std::sqrt((1 - ratio) * (1 + ratio));
-        if (uniform(0, 1) < 0.5) c.cos_theta *= 1 + uniform(-1e-6, 1e-6);
-        c.cos_theta = std::min(c.cos_theta, 1.0);
-      }
-    }
+    c.cos_theta = test::hard_cos_theta(rng_, angle_kind, c.eta_ambient, [&] {
+      // The critical angle of one layer or of the substrate.
+      return angle_kind == 4 && count ? c.layers[pick_int(0, int(count) - 1)].ior.real() : c.substrate.real();
+    });
     return c;
   }
 
@@ -335,28 +324,6 @@ TEST(MultilayerLanes, HugeIndexLayersStayFiniteAndConserveEnergy) {
     EXPECT_NEAR(f.R_s[i] + f.T_s[i], 1.0, 1e-9) << i;
     EXPECT_NEAR(f.R_p[i] + f.T_p[i], 1.0, 1e-9) << i;
   }
-}
-
-TEST(MultilayerLanes, Expm1MatchesLibm) {
-  std::mt19937 rng(13);
-  double worst = 0;
-  for (int i = 0; i < 200000; ++i) {
-    double x[4];
-    for (double& v : x) v = -std::pow(10.0, std::uniform_real_distribution<double>(-300, 2.9)(rng));
-    const lanes::D4 e = lanes::expm1_nonpositive(lanes::load(x));
-    for (int j = 0; j < 4; ++j) {
-      const double ref = std::expm1(x[j]);
-      worst = std::max(worst, std::abs(e[j] - ref) / std::abs(ref));
-      ASSERT_NEAR(e[j], ref, 1e-15 * std::abs(ref)) << x[j];
-    }
-  }
-  const lanes::D4 e =
-      lanes::expm1_nonpositive(lanes::D4{0.0, -0.34657359027997264, -800.0, -1e-300});
-  EXPECT_EQ(e[0], 0.0);
-  EXPECT_NEAR(e[1], std::expm1(-0.34657359027997264), 1e-16);
-  EXPECT_EQ(e[2], -1.0);
-  EXPECT_EQ(e[3], -1e-300);
-  std::printf("expm1_nonpositive: max relative error against libm %.3g\n", worst);
 }
 
 }  // namespace

@@ -5,7 +5,7 @@
 //   another formulation (std::complex values, libm's sin, cos, exp and hypot, Smith's division),
 //   on a large randomized set of hard inputs, to 1e-12 (plus, for thick films at grazing
 //   angles, what a few ulp of phase rounding move).
-// And the lane elementary functions (optics/lanes.h) against libm.
+// (The lanes' elementary functions are checked in lanes_math_test.)
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -14,8 +14,8 @@
 #include <cstdio>
 #include <random>
 
+#include "core/hard_incidence.h"
 #include "core/tmm_reference_cases.h"
-#include "optics/lanes.h"
 #include "spectra/thin_film.h"
 
 namespace {
@@ -107,21 +107,9 @@ class HardCases {
                            uniform(1500, 20000), 20000.0});
     // Angle.
     const int angle_kind = int(uniform(0, 9));
-    c.cos_theta = uniform(0, 1);
-    if (angle_kind == 1) c.cos_theta = 1.0;
-    if (angle_kind == 2) c.cos_theta = pick({0.0, std::cos(89.9 * kPi / 180), std::cos(kPi / 2)});
-    if (angle_kind == 3) c.cos_theta = std::pow(10.0, uniform(-12, -2));
-    if (angle_kind == 4 || angle_kind == 5) {
-      // Exactly (to rounding) the critical angle of the film or of the substrate, or just
-      // around it.
-      const double target = angle_kind == 4 ? c.film.real() : c.substrate.real();
-      const double ratio = target / c.eta_ambient;
-      if (ratio < 1) {
-        c.cos_theta = std::sqrt((1 - ratio) * (1 + ratio));
-        if (uniform(0, 1) < 0.5) c.cos_theta *= 1 + uniform(-1e-6, 1e-6);
-        c.cos_theta = std::min(c.cos_theta, 1.0);
-      }
-    }
+    c.cos_theta = test::hard_cos_theta(rng_, angle_kind, c.eta_ambient, [&] {
+      return angle_kind == 4 ? c.film.real() : c.substrate.real();  // the film's or the substrate's
+    });
     return c;
   }
 
@@ -196,62 +184,6 @@ TEST(ThinFilmLanes, MatchesTheScalarComplexPathOnRandomHardCases) {
               "beyond 1e-12: %.3g)\n",
               kCalls * kAiryLanes, real_path_calls, worst, max_phase_allowance);
   EXPECT_GE(real_path_calls, kCalls / 2);
-}
-
-// sin(πq/2) against libm's sinl in long double of the same angle reduced exactly (fmod by 4 is
-// exact in binary floating point), so that the reference carries no error of its own argument.
-TEST(ThinFilmLanes, SincosQuarterTurnsMatchesLibm) {
-  std::mt19937 rng(7);
-  const long double half_pi = 1.570796326794896619231321691639751442L;
-  double worst = 0;
-  for (int i = 0; i < 200000; ++i) {
-    // Up to 8·20 µm·5/360 nm ≈ 2200 quarter turns, the films' phases, and beyond.
-    const double scale = std::pow(10.0, std::uniform_real_distribution<double>(-8, 6.5)(rng));
-    double q[4];
-    for (double& v : q) v = scale * std::uniform_real_distribution<double>(-1, 1)(rng);
-    lanes::D4 s, c;
-    lanes::sincos_quarter_turns(lanes::load(q), s, c);
-    for (int j = 0; j < 4; ++j) {
-      const long double angle = (long double)std::fmod(q[j], 4.0) * half_pi;
-      const double sin_ref = double(sinl(angle)), cos_ref = double(cosl(angle));
-      worst = std::max({worst, std::abs(s[j] - sin_ref), std::abs(c[j] - cos_ref)});
-      ASSERT_NEAR(s[j], sin_ref, 2e-16 + 2e-16 * std::abs(sin_ref)) << q[j];
-      ASSERT_NEAR(c[j], cos_ref, 2e-16 + 2e-16 * std::abs(cos_ref)) << q[j];
-    }
-  }
-  // Whole quarter turns are exact: the reduction leaves f = 0.
-  lanes::D4 s, c;
-  lanes::sincos_quarter_turns(lanes::D4{0.0, 1.0, 2.0, -1.0}, s, c);
-  EXPECT_EQ(s[0], 0.0);
-  EXPECT_EQ(c[0], 1.0);
-  EXPECT_EQ(s[1], 1.0);
-  EXPECT_EQ(c[1], 0.0);
-  EXPECT_EQ(s[2], 0.0);
-  EXPECT_EQ(c[2], -1.0);
-  EXPECT_EQ(s[3], -1.0);
-  EXPECT_EQ(c[3], 0.0);
-  std::printf("sincos_quarter_turns: max |error| against long double libm %.3g\n", worst);
-}
-
-TEST(ThinFilmLanes, ExpMatchesLibm) {
-  std::mt19937 rng(11);
-  double worst = 0;
-  for (int i = 0; i < 200000; ++i) {
-    double x[4];
-    for (double& v : x) v = -std::pow(10.0, std::uniform_real_distribution<double>(-10, 2.85)(rng));
-    const lanes::D4 e = lanes::exp_nonpositive(lanes::load(x));
-    for (int j = 0; j < 4; ++j) {
-      const double ref = std::exp(x[j]);
-      worst = std::max(worst, std::abs(e[j] - ref) / ref);
-      ASSERT_NEAR(e[j], ref, 1e-15 * ref) << x[j];  // a few ulp
-    }
-  }
-  const lanes::D4 e = lanes::exp_nonpositive(lanes::D4{0.0, -0.0, -708.0, -745.0});
-  EXPECT_EQ(e[0], 1.0);
-  EXPECT_EQ(e[1], 1.0);
-  EXPECT_NEAR(e[2], std::exp(-708.0), 1e-15 * std::exp(-708.0));
-  EXPECT_EQ(e[3], 0.0);  // subnormal in libm (5e-324), flushed here
-  std::printf("exp: max relative error against libm %.3g\n", worst);
 }
 
 }  // namespace
