@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "bsdfs/ior_parameter.h"
 #include "spectra/bsdfs/conductor.h"
 #include "spectra/bsdfs/dielectric.h"
 #include "spectra/bsdfs/roughconductor.h"
@@ -32,9 +33,8 @@ class ThinWalledBsdf final : public Bsdf {
     // Signed: from behind, the term sees its stack in reverse order (ambient on both sides).
     const float cos_i = std::clamp(cos_theta(wi), -1.0f, 1.0f);
     if (!std::isfinite(cos_i)) return std::nullopt;
-    SampledSpectrum n_ambient(constant_ambient_);
-    if (ambient_->dispersive())
-      for (int i = 0; i < kNumWavelengths; ++i) n_ambient[i] = float(ambient_->eta(w.lambda_nm(i)));
+    const SampledSpectrum n_ambient =
+        ambient_->dispersive() ? sample_eta(*ambient_, w) : SampledSpectrum(constant_ambient_);
     const FresnelRT f = term_->eval(cos_i, n_ambient, SampledSpectrum(0.0f), w, si);
     const float p_reflect = reflect_probability(f, w);
     if (p_reflect < 0) return std::nullopt;

@@ -94,9 +94,7 @@ class DielectricBsdf final : public Bsdf {
                                           SampledWavelengths& w) const {
     const float eta_hero = dispersive_ ? relative_eta(w.lambda_nm(0)) : constant_eta_;
     const DielectricFresnel<float> bare = fresnel_dielectric(cos_i, eta_hero);
-    SampledSpectrum n_substrate(constant_int_);
-    if (int_->dispersive())
-      for (int i = 0; i < kNumWavelengths; ++i) n_substrate[i] = float(int_->eta(w.lambda_nm(i)));
+    const SampledSpectrum n_substrate = int_->dispersive() ? sample_eta(*int_, w) : SampledSpectrum(constant_int_);
     FresnelRT f = coating_->eval(cos_i, n_substrate, SampledSpectrum(0.0f), w, si);
     // Beyond the critical angle nothing crosses; the term agrees up to round-off, which must not
     // open a transmission lobe with no direction.

@@ -15,6 +15,7 @@
 #include <string>
 
 #include "spectra/ior.h"
+#include "spectra/sampled_wavelengths.h"
 #include "spectra/scene_description.h"
 
 namespace spectra {
@@ -29,5 +30,13 @@ void reject_coated_ext_ior(const SceneNode& node);
 // The `ext_ior` of a dielectric interface: ior_parameter(node, "ext_ior", default_eta) on a bare
 // base; null under a coating (`coated`), after reject_coated_ext_ior.
 std::shared_ptr<const IorSpectrum> ext_ior_parameter(const SceneNode& node, bool coated, double default_eta);
+
+// The index at each hero wavelength of `w`, rounded to float as a SampledSpectrum holds it: what
+// a coating term or the lanes get for a dispersive medium.
+inline SampledSpectrum sample_eta(const IorSpectrum& ior, const SampledWavelengths& w) {
+  SampledSpectrum s;
+  for (int i = 0; i < kNumWavelengths; ++i) s[i] = float(ior.eta(w.lambda_nm(i)));
+  return s;
+}
 
 }  // namespace spectra

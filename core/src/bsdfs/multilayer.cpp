@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "bsdfs/coated_base.h"
+#include "bsdfs/fresnel_lanes.h"
 #include "bsdfs/ior_parameter.h"
 #include "optics/lanes.h"
 #include "optics/multilayer_lanes.h"
@@ -20,8 +21,7 @@ namespace {
 constexpr float kMaxThicknessNm = 20000.0f;  // the validated range of the optics
 constexpr size_t kMaxLayers = 256;           // per stack after `repeat`; bounds the per-sample array
 
-// Four floats (one per hero wavelength) widened to four doubles: exact.
-lanes::D4 widen(const SampledSpectrum& s) { return lanes::D4{s[0], s[1], s[2], s[3]}; }
+using fresnel_lanes::widen;
 
 class MultilayerTerm final : public FresnelTerm {
  public:
@@ -62,11 +62,8 @@ class MultilayerTerm final : public FresnelTerm {
   // multilayer.h gives the precision and cost), dispersive or not.
   FresnelRT eval(float cos_theta_i, const SampledSpectrum& n_substrate, const SampledSpectrum& k_substrate,
                  const SampledWavelengths& w, const SurfaceInteraction&) const override {
-    SampledSpectrum lambda;
-    for (int i = 0; i < kNumWavelengths; ++i) lambda[i] = w.lambda_nm(i);
-    if (layers_dispersive_) return eval_dispersive(cos_theta_i, n_substrate, k_substrate, lambda);
-    return eval_stack(cos_theta_i < 0 ? back_.data() : front_.data(), cos_theta_i, n_substrate, k_substrate,
-                      lambda);
+    if (layers_dispersive_) return eval_dispersive(cos_theta_i, n_substrate, k_substrate, w);
+    return eval_stack(cos_theta_i < 0 ? back_.data() : front_.data(), cos_theta_i, n_substrate, k_substrate, w);
   }
 
   std::string to_string() const override {
@@ -84,7 +81,7 @@ class MultilayerTerm final : public FresnelTerm {
   // 24 KiB, which the constant stack's frame need not hold).
   __attribute__((noinline)) FresnelRT eval_dispersive(float cos_theta_i, const SampledSpectrum& n_substrate,
                                                       const SampledSpectrum& k_substrate,
-                                                      const SampledSpectrum& lambda) const {
+                                                      const SampledWavelengths& w) const {
     const bool from_substrate = cos_theta_i < 0;
     const size_t n = layers_.size();
     std::array<MultilayerLanesLayer, kMaxLayers> scratch;
@@ -100,33 +97,24 @@ class MultilayerTerm final : public FresnelTerm {
         std::copy_n(scratch[at(first)].n, lanes::kLanes, scratch[at(j)].n);
         continue;
       }
-      for (int i = 0; i < lanes::kLanes; ++i) scratch[at(j)].n[i] = float(layers_[j].ior->eta(lambda[i]));
+      for (int i = 0; i < lanes::kLanes; ++i) scratch[at(j)].n[i] = float(layers_[j].ior->eta(w.lambda_nm(i)));
     }
-    return eval_stack(scratch.data(), cos_theta_i, n_substrate, k_substrate, lambda);
+    return eval_stack(scratch.data(), cos_theta_i, n_substrate, k_substrate, w);
   }
 
   FresnelRT eval_stack(const MultilayerLanesLayer* stack, float cos_theta_i, const SampledSpectrum& n_substrate,
-                       const SampledSpectrum& k_substrate, const SampledSpectrum& lambda) const {
+                       const SampledSpectrum& k_substrate, const SampledWavelengths& w) const {
     using lanes::broadcast;
     using lanes::D4;
     const bool from_substrate = cos_theta_i < 0;
-    D4 n_ext = broadcast(constant_ext_);
-    if (ext_->dispersive()) {
-      SampledSpectrum eta;
-      for (int i = 0; i < kNumWavelengths; ++i) eta[i] = float(ext_->eta(lambda[i]));
-      n_ext = widen(eta);
-    }
+    const D4 n_ext = ext_->dispersive() ? widen(sample_eta(*ext_, w)) : broadcast(constant_ext_);
     const D4 n_sub = widen(n_substrate);
     // Seen from inside a dielectric substrate the stack reverses: substrate | layers | exterior.
     const PolarizedRTLanes f = multilayer_lanes(
         broadcast(std::fabs(double(cos_theta_i))), from_substrate ? n_sub : n_ext, stack, layers_.size(),
-        from_substrate ? n_ext : n_sub, from_substrate ? broadcast(0.0) : widen(k_substrate), widen(lambda));
-    FresnelRT out;
-    for (int i = 0; i < kNumWavelengths; ++i) {
-      out.R[i] = std::clamp(float(0.5 * (f.R_s[i] + f.R_p[i])), 0.0f, 1.0f);
-      out.T[i] = std::clamp(float(0.5 * (f.T_s[i] + f.T_p[i])), 0.0f, 1.0f - out.R[i]);
-    }
-    return out;
+        from_substrate ? n_ext : n_sub, from_substrate ? broadcast(0.0) : widen(k_substrate),
+        fresnel_lanes::wavelengths_nm(w));
+    return fresnel_lanes::unpolarised(f);
   }
 
   std::shared_ptr<const IorSpectrum> ext_;

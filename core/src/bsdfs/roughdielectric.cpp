@@ -136,10 +136,7 @@ class RoughDielectricBsdf final : public Bsdf {
 
   SampledSpectrum with_factors(float value, bool reflect, const SampledWavelengths& w) const {
     if (!(value > 0)) return {};
-    SampledSpectrum f = (reflect ? reflectance_ : transmittance_)->sample(w) * value;
-    if (dispersive_)
-      for (int i = 1; i < kNumWavelengths; ++i) f[i] = 0.0f;
-    return f;
+    return with_factors(SampledSpectrum(value), reflect, w);
   }
   SampledSpectrum with_factors(const SampledSpectrum& value, bool reflect, const SampledWavelengths& w) const {
     if (value.is_black()) return {};
@@ -188,9 +185,7 @@ class RoughDielectricBsdf final : public Bsdf {
   // is 0 past the critical angle of the bare interface: the term agrees up to round-off, which
   // must not open a transmission lobe with no direction (as the smooth `dielectric`).
   FresnelRT coating_rt(const SurfaceInteraction& si, float wi_m, float eta, const SampledWavelengths& w) const {
-    SampledSpectrum n_substrate(constant_int_);
-    if (int_->dispersive())
-      for (int i = 0; i < kNumWavelengths; ++i) n_substrate[i] = float(int_->eta(w.lambda_nm(i)));
+    const SampledSpectrum n_substrate = int_->dispersive() ? sample_eta(*int_, w) : SampledSpectrum(constant_int_);
     FresnelRT f = coating_->eval(std::clamp(wi_m, -1.0f, 1.0f), n_substrate, SampledSpectrum(0.0f), w, si);
     if (fresnel_dielectric(wi_m, eta).cos_theta_t == 0) f.T = SampledSpectrum(0.0f);
     return f;

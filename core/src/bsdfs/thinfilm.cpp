@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <sstream>
 #include <stdexcept>
 
 #include "bsdfs/coated_base.h"
+#include "bsdfs/fresnel_lanes.h"
 #include "bsdfs/ior_parameter.h"
 #include "optics/airy_film_lanes.h"
 #include "optics/lanes.h"
@@ -23,34 +23,7 @@ namespace {
 // coherence length of sunlight anyway and shows no colour.
 constexpr float kMaxThicknessNm = 20000.0f;
 
-using F4 = float __attribute__((vector_size(16)));
-
-// Four floats to four doubles (one vcvtps2pd with AVX): exact, as float to double always is.
-static_assert(sizeof(SampledSpectrum) == sizeof(F4), "SampledSpectrum is four packed floats");
-lanes::D4 widen(const SampledSpectrum& s) {
-#ifdef __AVX__
-  // The intrinsic keeps it one instruction; GCC's generic lowering of the conversion below
-  // splits it in two halves for Zen 1.
-  return lanes::D4(_mm256_cvtps_pd(_mm_loadu_ps(reinterpret_cast<const float*>(&s))));
-#else
-  F4 v;
-  std::memcpy(&v, &s, sizeof v);
-  return __builtin_convertvector(v, lanes::D4);
-#endif
-}
-
-SampledSpectrum wavelengths(const SampledWavelengths& w) {
-  SampledSpectrum s;
-  for (int i = 0; i < kNumWavelengths; ++i) s[i] = w.lambda_nm(i);
-  return s;
-}
-
-// The index at each hero wavelength, rounded to float.
-SampledSpectrum sample_eta(const IorSpectrum& ior, const SampledWavelengths& w) {
-  SampledSpectrum s;
-  for (int i = 0; i < kNumWavelengths; ++i) s[i] = float(ior.eta(w.lambda_nm(i)));
-  return s;
-}
+using fresnel_lanes::widen;
 
 class ThinFilmTerm final : public FresnelTerm {
  public:
@@ -123,36 +96,14 @@ class ThinFilmTerm final : public FresnelTerm {
                               const SampledSpectrum& k_substrate, const SampledWavelengths& w, lanes::D4 n_ext,
                               lanes::D4 n_film, lanes::D4 k_film, double thickness_nm) {
     using lanes::broadcast;
-    using lanes::load;
-    using lanes::store;
     // Seen from inside a dielectric substrate the stack reverses: substrate | film | exterior.
     const lanes::D4 n_sub = widen(n_substrate);
     const bool from_substrate = cos_theta_i < 0;
     const PolarizedRTLanes f = airy_film_lanes(
         broadcast(std::fabs(double(cos_theta_i))), from_substrate ? n_sub : n_ext, n_film, k_film,
         broadcast(thickness_nm), from_substrate ? n_ext : n_sub,
-        from_substrate ? broadcast(0.0) : widen(k_substrate), widen(wavelengths(w)));
-    // The unpolarised mean and the clamps on all four lanes at once. Each select is std::clamp's
-    // (v < lo ? lo : hi < v ? hi : v), so that a NaN would pass unchanged as before.
-    F4 R = __builtin_convertvector(0.5 * (load(f.R_s) + load(f.R_p)), F4);
-    F4 T = __builtin_convertvector(0.5 * (load(f.T_s) + load(f.T_p)), F4);
-    const F4 zero = {0.0f, 0.0f, 0.0f, 0.0f}, one = {1.0f, 1.0f, 1.0f, 1.0f};
-#ifdef __AVX__
-    // maxps(a, b) is a > b ? a : b and minps(a, b) is a < b ? a : b, operand for operand the
-    // selects below, in one instruction each (GCC makes a compare and a blend of some of them).
-    R = F4(_mm_min_ps(one, _mm_max_ps(zero, R)));
-    T = F4(_mm_min_ps(one - R, _mm_max_ps(zero, T)));
-#else
-    R = R < zero ? zero : R;
-    R = one < R ? one : R;
-    const F4 T_max = one - R;
-    T = T < zero ? zero : T;
-    T = T_max < T ? T_max : T;
-#endif
-    FresnelRT out;
-    out.R = SampledSpectrum(std::array<float, kNumWavelengths>{R[0], R[1], R[2], R[3]});
-    out.T = SampledSpectrum(std::array<float, kNumWavelengths>{T[0], T[1], T[2], T[3]});
-    return out;
+        from_substrate ? broadcast(0.0) : widen(k_substrate), fresnel_lanes::wavelengths_nm(w));
+    return fresnel_lanes::unpolarised(f);
   }
 
   std::shared_ptr<const IorSpectrum> ext_, film_;

@@ -200,4 +200,20 @@ inline C4 sqrt_upper(C4 z) {
   return {select(right, t, other), select(right, other, t)};
 }
 
+// The optics' own two steps, as optics_detail::clamp_cos and the radicand of
+// optics_detail::n_cos_theta (stratified.h) do them for one wavelength:
+// |cos θ| clamped to 1;
+inline D4 clamp_cos(D4 cos_theta) {
+  const D4 cos_abs = abs(cos_theta);
+  return select(cos_abs < 1.0, cos_abs, broadcast(1.0));
+}
+// (N cosθ)² = N² − n₀² sin²θ₀ for N = n + ik, with the same expression, so that it rounds as the
+// scalar code does where it vanishes (a critical angle, where R and T depend on its square root
+// as √ε).
+inline C4 n_cos_theta_squared(C4 ior, D4 eta_ambient, D4 n_cos_ambient) {
+  const D4 n = ior.re, k = ior.im;
+  const D4 re = (n - eta_ambient) * (n + eta_ambient) - k * k + n_cos_ambient * n_cos_ambient;
+  return {re, abs(2.0 * n * k)};
+}
+
 }  // namespace spectra::lanes

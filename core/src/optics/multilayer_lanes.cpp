@@ -29,15 +29,6 @@ using lanes::D4;
 using lanes::M4;
 using lanes::select;
 
-// (N cosθ)², the radicand of optics_detail::n_cos_theta with the same expression, so that it
-// rounds as the scalar code does where it vanishes (a critical angle, where R and T depend on
-// its square root).
-inline C4 n_cos_theta_squared(C4 ior, D4 eta_ambient, D4 n_cos_ambient) {
-  const D4 n = ior.re, k = ior.im;
-  const D4 re = (n - eta_ambient) * (n + eta_ambient) - k * k + n_cos_ambient * n_cos_ambient;
-  return {re, lanes::abs(2.0 * n * k)};
-}
-
 // The characteristic vector [B, C] of one polarisation.
 struct Vector2 {
   C4 b, c;
@@ -174,11 +165,10 @@ template <bool GeneralA, bool GeneralB>
 
 PolarizedRTLanes evaluate(D4 cos_theta_i, D4 eta_ambient, const MultilayerLanesLayer* layers,
                           std::size_t count, D4 substrate_n, D4 substrate_k, D4 wavelength_nm) {
-  const D4 cos_abs = lanes::abs(cos_theta_i);
-  const D4 c0 = select(cos_abs < 1.0, cos_abs, broadcast(1.0));  // optics_detail::clamp_cos
+  const D4 c0 = lanes::clamp_cos(cos_theta_i);
   const D4 n_cos0 = eta_ambient * c0;
   const C4 substrate{substrate_n, substrate_k};
-  const C4 y_sub_s = lanes::sqrt_upper(n_cos_theta_squared(substrate, eta_ambient, n_cos0));
+  const C4 y_sub_s = lanes::sqrt_upper(lanes::n_cos_theta_squared(substrate, eta_ambient, n_cos0));
   const C4 y_sub_p = lanes::div(y_sub_s, substrate * substrate);
   const D4 zero = broadcast(0.0), one = broadcast(1.0);
   StackState st{{{one, zero}, y_sub_s}, {{one, zero}, y_sub_p}, one};
@@ -190,7 +180,7 @@ PolarizedRTLanes evaluate(D4 cos_theta_i, D4 eta_ambient, const MultilayerLanesL
     LayerInput in;
     in.ior = {lanes::load(l.n), lanes::load(l.k)};
     in.d_over_lambda = lanes::load(l.thickness_nm) * inv_lambda;
-    in.radicand = n_cos_theta_squared(in.ior, eta_ambient, n_cos0);
+    in.radicand = lanes::n_cos_theta_squared(in.ior, eta_ambient, n_cos0);
     in.general = lanes::any((in.ior.im != 0.0) | (in.radicand.re <= 0.0));
     return in;
   };

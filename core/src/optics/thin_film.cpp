@@ -156,14 +156,6 @@ using lanes::M4;
 constexpr double kLanesTolerance = 10 * kAiryTolerance<double>;
 constexpr double kLanesTolerance2 = kLanesTolerance * kLanesTolerance;
 
-// The radicand of optics_detail::n_cos_theta, with the same expression (so the same rounding of
-// the difference that vanishes at a critical angle, where the result depends on it as √ε).
-C4 n_cos_theta_squared(C4 ior, D4 eta_ambient, D4 n_cos_ambient) {
-  const D4 n = ior.re, k = ior.im;
-  const D4 re = (n - eta_ambient) * (n + eta_ambient) - k * k + n_cos_ambient * n_cos_ambient;
-  return {re, lanes::abs(2.0 * n * k)};
-}
-
 // t = √((|z| + |x|)/2) of lanes::sqrt_upper. A medium without absorption in any lane has
 // |z| = |x|, and t = √|x| exactly as the general formula would give it.
 D4 half_sum_root(C4 z) {
@@ -347,8 +339,7 @@ namespace {
                                                               D4 film_k, D4 thickness_nm, D4 substrate_n,
                                                               D4 substrate_k, D4 wavelength_nm) {
   LaneSetup L;
-  const D4 cos_abs = lanes::abs(cos_theta_i);
-  L.c0 = lanes::select(cos_abs < 1.0, cos_abs, lanes::broadcast(1.0));
+  L.c0 = lanes::clamp_cos(cos_theta_i);
   L.eta0 = eta_ambient;
   L.n_cos0 = L.eta0 * L.c0;
   L.d_over_lambda = thickness_nm / wavelength_nm;
@@ -357,8 +348,8 @@ namespace {
   const C4 substrate{substrate_n, substrate_k};
   L.film_n2 = film * film;
   L.substrate_n2 = substrate * substrate;
-  L.film_radicand = n_cos_theta_squared(film, L.eta0, L.n_cos0);
-  L.substrate_radicand = n_cos_theta_squared(substrate, L.eta0, L.n_cos0);
+  L.film_radicand = lanes::n_cos_theta_squared(film, L.eta0, L.n_cos0);
+  L.substrate_radicand = lanes::n_cos_theta_squared(substrate, L.eta0, L.n_cos0);
   const M4 complex = (L.film_radicand.im != 0.0) | (L.substrate_radicand.im != 0.0) |
                      (L.film_radicand.re <= 0.0) | (L.substrate_radicand.re <= 0.0);
   return lanes::any(complex) ? complex_lanes(L) : lossless_lanes(L);
