@@ -20,6 +20,7 @@
 #include "server/input_limit_flags.h"
 #include "server/job_log_line.h"
 #include "server/log_safe.h"
+#include "server/release_memory.h"
 #include "server/render_server.h"
 
 namespace spectra::cli {
@@ -41,6 +42,7 @@ std::string utc_now() {
 }  // namespace
 
 int serve_command(int argc, char** argv) {
+  service::bound_malloc_arenas();  // before any thread starts
   ArgReader args(argc, argv, 2);
   service::ServerOptions options;
   options.jobs.results_dir = "results";

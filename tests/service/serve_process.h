@@ -79,12 +79,13 @@ class ServeProcess {
     return status_;
   }
   int wait_status() const { return status_; }
-  // Resident memory now, from /proc/<pid>/status (VmRSS, in kB there); 0 when unreadable.
-  uint64_t vm_rss_bytes() const {
+  // A memory figure of /proc/<pid>/status in bytes ("VmRSS", "RssAnon", "RssFile": kB there);
+  // 0 when unreadable.
+  uint64_t status_bytes(const std::string& field) const {
     std::ifstream in("/proc/" + std::to_string(pid_) + "/status");
     std::string line;
     while (std::getline(in, line))
-      if (line.rfind("VmRSS:", 0) == 0) return std::stoull(line.substr(6)) * 1024;
+      if (line.rfind(field + ":", 0) == 0) return std::stoull(line.substr(field.size() + 1)) * 1024;
     return 0;
   }
 

@@ -210,15 +210,22 @@ TEST_F(ServiceFault, RepeatedHostileRequestsLeaveTheServersMemoryAtItsBaseline) 
   std::string job;
   ASSERT_TRUE(submit(*stub, cbox_request(64, {}), &job).ok());
   ASSERT_EQ(final_state(watch_all(*stub, job)).state(), v1::SUCCEEDED);
-  const uint64_t baseline = server.vm_rss_bytes();
+  const auto mib = [&](const char* field) { return double(server.status_bytes(field)) / (1 << 20); };
+  const uint64_t baseline = server.status_bytes("VmRSS");
+  const double anon_before = mib("RssAnon"), file_before = mib("RssFile");
   ASSERT_GT(baseline, 0u);
 
   const int repeats = hostile_repeats();
   for (int i = 0; i < repeats; ++i) send_all();
-  const uint64_t after = server.vm_rss_bytes();
-  std::printf("VmRSS after warm-up %.1f MiB, after %d more of each of the %zu hostile requests %.1f MiB\n",
-              double(baseline) / (1 << 20), repeats, hostile.size(), double(after) / (1 << 20));
-  EXPECT_LE(after, baseline + baseline / 10 + (uint64_t(16) << 20));
+  const uint64_t after = server.status_bytes("VmRSS");
+  std::printf("VmRSS after warm-up %.1f MiB (heap %.1f, files %.1f), after %d more of each of the %zu hostile "
+              "requests %.1f MiB (heap %.1f, files %.1f)\n",
+              double(baseline) / (1 << 20), anon_before, file_before, repeats, hostile.size(),
+              double(after) / (1 << 20), mib("RssAnon"), mib("RssFile"));
+  EXPECT_LE(after, baseline + baseline / 10);
+  // The heap alone, where a retained request shows: a third above its baseline before the server
+  // bounded malloc's arenas (server/release_memory.h), while VmRSS rose less than a tenth.
+  EXPECT_LE(mib("RssAnon"), anon_before * 1.1);
   // And a valid job after them succeeds.
   ASSERT_TRUE(submit(*stub, cbox_request(64, {}), &job).ok());
   EXPECT_EQ(final_state(watch_all(*stub, job)).state(), v1::SUCCEEDED);
