@@ -1,5 +1,6 @@
 # One GoogleTest binary per suite file (tests/core/foo_test.cpp mirrors core/src/foo.cpp).
-set(SPECTRA_SLOW_TESTS cbox_regression_test showcase_scenes_test peer_image_test flat_film_render_test)
+set(SPECTRA_SLOW_TESTS cbox_regression_test showcase_scenes_test peer_image_test flat_film_render_test
+    one_pass_sweep_test)
 file(GLOB SPECTRA_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.cpp)
 foreach(_src ${SPECTRA_CORE_TESTS})
   get_filename_component(_name ${_src} NAME_WE)

@@ -7,8 +7,7 @@
 #include <chrono>
 #include <mutex>
 
-#include "spectra/film.h"
-#include "spectra/integrator.h"
+#include "render_tiles.h"
 #include "spectra/scene.h"
 
 namespace spectra {
@@ -29,17 +28,16 @@ std::vector<Tile> make_tiles(int width, int height, int size) {
 
 }  // namespace
 
-RenderResult render(const Scene& scene, const RenderSettings& settings,
-                    const ProgressCallback& progress, const CancelToken* cancel) {
-  if (!scene.camera || !scene.integrator)
-    throw std::invalid_argument("render: scene has no camera or integrator");
+RenderStats render_tiles(const Scene& scene, const RenderSettings& settings, std::deque<Film>& films,
+                         const PacketIntegrand& integrand, const ProgressCallback& progress,
+                         const CancelToken* cancel) {
   SamplerSettings sampler_settings = scene.sampler;
   if (settings.spp) sampler_settings.sample_count = settings.spp;
   if (settings.seed) sampler_settings.seed = *settings.seed;
   const std::unique_ptr<Sampler> prototype = make_sampler(sampler_settings);
   const uint32_t spp = sampler_settings.sample_count;
   const int tile_size = std::max(4, settings.tile_size);
-  Film film(scene.film);
+  const int film_count = int(films.size());
   const std::vector<Tile> tiles = make_tiles(scene.film.width, scene.film.height, tile_size);
 
   RenderStats stats;
@@ -49,9 +47,11 @@ RenderResult render(const Scene& scene, const RenderSettings& settings,
   const auto start = std::chrono::steady_clock::now();
 
   auto render_tile = [&](const Tile& t) {
-    FilmTile film_tile = film.make_tile(t.x0, t.y0, t.x1, t.y1);
+    std::vector<FilmTile> film_tiles;
+    film_tiles.reserve(films.size());
+    for (Film& film : films) film_tiles.push_back(film.make_tile(t.x0, t.y0, t.x1, t.y1));
     // The tile's samples go to the integrator kRayPacketSize at a time, in the order (y, x, s),
-    // each with its own sampler; the film receives them in that same order whatever the
+    // each with its own sampler; the films receive them in that same order whatever the
     // packet size, so the image does not depend on it or on the thread count.
     std::unique_ptr<Sampler> samplers[kRayPacketSize];
     Sampler* lanes[kRayPacketSize];
@@ -59,12 +59,13 @@ RenderResult render(const Scene& scene, const RenderSettings& settings,
     Vec2 film_pos[kRayPacketSize];
     SampledWavelengths w[kRayPacketSize];
     Ray camera_rays[kRayPacketSize];
-    SampledSpectrum L[kRayPacketSize];
+    std::vector<SampledSpectrum> L(size_t(kRayPacketSize) * film_count);
     int count = 0;
     PathStats ps;
     const auto flush = [&] {
-      scene.integrator->Li_packet(scene, camera_rays, w, lanes, count, L, ps);
-      for (int i = 0; i < count; ++i) film_tile.add_sample(film_pos[i], L[i], w[i]);
+      integrand(camera_rays, w, lanes, count, L.data(), ps);
+      for (int i = 0; i < count; ++i)
+        for (int k = 0; k < film_count; ++k) film_tiles[k].add_sample(film_pos[i], L[size_t(i) * film_count + k], w[i]);
       count = 0;
     };
     for (int y = t.y0; y < t.y1; ++y) {
@@ -84,7 +85,7 @@ RenderResult render(const Scene& scene, const RenderSettings& settings,
     samples += uint64_t(t.x1 - t.x0) * (t.y1 - t.y0) * spp;
     rays += ps.rays;
     terminated += ps.secondary_terminated;
-    film.merge(std::move(film_tile));
+    for (int k = 0; k < film_count; ++k) films[k].merge(std::move(film_tiles[k]));
     const int done = ++tiles_done;
     if (progress) progress(done, int(tiles.size()));
   };
@@ -111,13 +112,31 @@ RenderResult render(const Scene& scene, const RenderSettings& settings,
   stats.secondary_terminated = terminated;
   stats.tiles_done = tiles_done;
   stats.cancelled = cancel && cancel->cancelled() && stats.tiles_done < stats.tiles_total;
+  return stats;
+}
 
+RenderResult develop_result(const Film& film, const RenderStats& stats) {
   RenderResult result;
   result.image = film.develop();
-  if (scene.film.spectral_bins > 0) result.spectral = film.develop_spectral();
-  stats.invalid_samples = film.invalid_samples();
+  if (film.settings().spectral_bins > 0) result.spectral = film.develop_spectral();
   result.stats = stats;
+  result.stats.invalid_samples = film.invalid_samples();
   return result;
+}
+
+RenderResult render(const Scene& scene, const RenderSettings& settings,
+                    const ProgressCallback& progress, const CancelToken* cancel) {
+  if (!scene.camera || !scene.integrator)
+    throw std::invalid_argument("render: scene has no camera or integrator");
+  std::deque<Film> films;
+  films.emplace_back(scene.film);
+  const Integrator& integrator = *scene.integrator;
+  const RenderStats stats = render_tiles(
+      scene, settings, films,
+      [&](const Ray* rays, SampledWavelengths* w, Sampler* const* samplers, int count, SampledSpectrum* L,
+          PathStats& ps) { integrator.Li_packet(scene, rays, w, samplers, count, L, ps); },
+      progress, cancel);
+  return develop_result(films[0], stats);
 }
 
 }  // namespace spectra

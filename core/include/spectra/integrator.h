@@ -12,6 +12,7 @@ namespace spectra {
 
 class Scene;
 class Sampler;
+class OnePassIntegrator;
 
 // Per-thread counters, summed into the render statistics.
 struct PathStats {
@@ -32,6 +33,9 @@ class Integrator {
     for (int i = 0; i < count; ++i) L[i] = Li(scene, rays[i], w[i], *samplers[i], stats);
   }
   virtual std::string to_string() const = 0;
+  // The form that renders all points of a one-pass sweep together (core/src/one_pass/), or null
+  // when this integrator has none (such a sweep renders point by point).
+  virtual std::unique_ptr<OnePassIntegrator> one_pass() const;
 };
 
 // `path`: unidirectional path tracing with next-event estimation and multiple importance

@@ -3,6 +3,8 @@
 // from its parameters, with every unread parameter reported as an error. Plugin constructors
 // are named in one registry (scene_builder.cpp), not by static self-registration.
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "spectra/scene.h"
 #include "spectra/scene_description.h"
@@ -22,6 +24,16 @@ std::unique_ptr<Scene> build_scene(const SceneDescription& description, const Ca
 // bsdf, texture, spectrum and emitter declarations at scene level, which matter only through
 // those subtrees). Two descriptions with equal keys differ at most in their BSDFs and emitters.
 std::string geometry_key(const SceneDescription& description);
+
+// What each material and light of a Scene is built from, as text: for shapes()[i] its BSDF
+// subtree (shape_bsdfs[i]) and area emitter subtree (shape_emitters[i], empty when none), and
+// for emitters()[j] its subtree. Two descriptions with equal geometry keys build equal BSDFs
+// (emitters) where these keys are equal, so a sweep point differs from another only where its
+// keys differ.
+struct MaterialKeys {
+  std::vector<std::string> shape_bsdfs, shape_emitters, emitters;
+};
+MaterialKeys material_keys(const SceneDescription& description);
 
 // Rebuilds every BSDF and emitter of `scene` from `description`, keeping its shapes, meshes and
 // BVH. `scene` must come from build_scene() of a description with the same geometry_key

@@ -16,7 +16,8 @@ inline float power_heuristic(float pdf_a, float pdf_b) {
 
 struct ChosenEmitterSample {
   EmitterSample sample;
-  float pdf;  // solid angle, including the probability of choosing the emitter
+  float pdf;     // solid angle, including the probability of choosing the emitter
+  size_t index;  // of the emitter in Scene::emitters()
 };
 
 // One emitter chosen uniformly, as Mitsuba 3 does, and sampled from `ref`.
@@ -28,7 +29,7 @@ inline std::optional<ChosenEmitterSample> sample_one_emitter(const Scene& scene,
   const size_t i = std::min(size_t(u_choice * n), n - 1);
   auto s = emitters[i]->sample(ref, u, w);
   if (!s || !(s->pdf > 0)) return std::nullopt;
-  return ChosenEmitterSample{*s, s->pdf / float(n)};
+  return ChosenEmitterSample{*s, s->pdf / float(n), i};
 }
 
 inline float emitter_choice_pdf(const Scene& scene) {

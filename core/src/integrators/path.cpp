@@ -2,6 +2,8 @@
 #include <cmath>
 
 #include "integrators/light_sampling.h"
+#include "integrators/path_terms.h"
+#include "one_pass/one_pass_integrator.h"
 #include "spectra/integrator.h"
 #include "spectra/sampler.h"
 #include "spectra/spectrum.h"
@@ -9,26 +11,6 @@
 namespace spectra {
 
 namespace {
-
-// Beer–Lambert transmittance exp(−σa·t) over a distance t (scene units) inside an absorbing
-// medium; t = ∞ (a path or shadow ray leaving to an environment from inside) gives 0 where
-// σa > 0 and 1 where σa = 0.
-SampledSpectrum transmittance(const Spectrum& sigma_a, const SampledWavelengths& w, float t) {
-  SampledSpectrum tr = sigma_a.sample(w);
-  for (int i = 0; i < kNumWavelengths; ++i) tr[i] = tr[i] > 0 ? std::exp(-tr[i] * t) : 1.0f;
-  return tr;
-}
-
-// Radiance gathered by a branch of a path that carried its own copy of the wavelengths, expressed
-// for the parent's: the film divides by the parent's pdfs, so a branch that dropped its secondary
-// wavelengths (pdf 0, hero pdf / N) is rescaled to give the same estimate.
-SampledSpectrum for_parent_wavelengths(const SampledSpectrum& L, const SampledWavelengths& branch,
-                                       const SampledWavelengths& parent) {
-  SampledSpectrum out(0.0f);
-  for (int i = 0; i < kNumWavelengths; ++i)
-    if (branch.pdf(i) > 0) out[i] = L[i] * (parent.pdf(i) / branch.pdf(i));
-  return out;
-}
 
 class PathIntegrator final : public Integrator {
  public:
@@ -47,6 +29,11 @@ class PathIntegrator final : public Integrator {
   std::string to_string() const override {
     return "path(max_depth=" + (max_depth_ == std::numeric_limits<int>::max() ? std::string("-1") : std::to_string(max_depth_)) +
            ", rr_depth=" + std::to_string(rr_depth_) + ")";
+  }
+
+  std::unique_ptr<OnePassIntegrator> one_pass() const override {
+    return make_one_pass_path_integrator(max_depth_ == std::numeric_limits<int>::max() ? -1 : max_depth_, rr_depth_,
+                                         hide_emitters_);
   }
 
 
@@ -100,10 +87,7 @@ class PathIntegrator final : public Integrator {
                         const Bsdf& bsdf, Vec3 wi, Vec2 u_dir, SampledWavelengths& w, Sampler& sampler,
                         PathStats& stats) const {
     SampledSpectrum L(0.0f);
-    // u = 0 picks reflection whenever it has any probability, u just below 1 transmission.
-    const struct { float u; unsigned lobe; } lobes[2] = {{0.0f, kBsdfDeltaReflection},
-                                                          {std::nextafter(1.0f, 0.0f), kBsdfDeltaTransmission}};
-    for (const auto& lobe : lobes) {
+    for (const DeltaLobeChoice& lobe : kDeltaLobeChoices) {
       SampledWavelengths wb = w;
       const std::optional<BsdfSample> bs = bsdf.sample(si, wi, lobe.u, u_dir, wb);
       if (!bs || bs->lobe != lobe.lobe || !(bs->pdf > 0)) continue;

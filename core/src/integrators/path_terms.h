@@ -1,0 +1,41 @@
+#pragma once
+// Throughput terms shared by the path integrator and its one-pass form for sweeps.
+#include <cmath>
+
+#include "spectra/bsdf.h"
+#include "spectra/sampled_spectrum.h"
+#include "spectra/sampled_wavelengths.h"
+#include "spectra/spectrum.h"
+
+namespace spectra {
+
+// Beer–Lambert transmittance exp(−σa·t) over a distance t (scene units) inside an absorbing
+// medium; t = ∞ (a path or shadow ray leaving to an environment from inside) gives 0 where
+// σa > 0 and 1 where σa = 0.
+inline SampledSpectrum transmittance(const Spectrum& sigma_a, const SampledWavelengths& w, float t) {
+  SampledSpectrum tr = sigma_a.sample(w);
+  for (int i = 0; i < kNumWavelengths; ++i) tr[i] = tr[i] > 0 ? std::exp(-tr[i] * t) : 1.0f;
+  return tr;
+}
+
+// Radiance gathered by a branch of a path that carried its own copy of the wavelengths, expressed
+// for the parent's: the film divides by the parent's pdfs, so a branch that dropped its secondary
+// wavelengths (pdf 0, hero pdf / N) is rescaled to give the same estimate.
+inline SampledSpectrum for_parent_wavelengths(const SampledSpectrum& L, const SampledWavelengths& branch,
+                                              const SampledWavelengths& parent) {
+  SampledSpectrum out(0.0f);
+  for (int i = 0; i < kNumWavelengths; ++i)
+    if (branch.pdf(i) > 0) out[i] = L[i] * (parent.pdf(i) / branch.pdf(i));
+  return out;
+}
+
+// The lobe choices under which a delta-only BSDF's sample() takes each delta lobe: u = 0 picks
+// reflection whenever it has any probability, u just below 1 (the largest float below 1) transmission.
+struct DeltaLobeChoice {
+  float u;
+  unsigned lobe;
+};
+inline const DeltaLobeChoice kDeltaLobeChoices[2] = {{0.0f, kBsdfDeltaReflection},
+                                                     {1.0f - 0x1p-24f, kBsdfDeltaTransmission}};
+
+}  // namespace spectra
