@@ -43,6 +43,8 @@
 #include "spectra/spectrum.h"
 #include "spectra/thin_film.h"
 
+#include "rel_mse.h"
+
 using namespace spectra;
 
 namespace {
@@ -100,19 +102,6 @@ double ns_per_eval(int calls, Fn fn) {
   const double ns = (thread_ns() - t0) / calls;
   sink = sink + acc;
   return ns;
-}
-
-// relMSE of an image against a reference: mean over pixels and channels of (x − r)² / (r² + ε),
-// ε = 1e-2 keeps black pixels from dominating (the convention of Rousselle et al. 2011 and of
-// bench/exr_error.py).
-double rel_mse(const RgbImage& img, const RgbImage& ref) {
-  double s = 0;
-  const size_t n = img.pixels.size();
-  for (size_t i = 0; i < n; ++i) {
-    const double d = img.pixels[i] - ref.pixels[i], r = ref.pixels[i];
-    s += d * d / (r * r + 1e-2);
-  }
-  return s / double(n);
 }
 
 struct Args {

@@ -71,11 +71,21 @@ float d65_normalized(float lambda_nm) {
 }
 
 Vec3 xyz_from_samples(const SampledSpectrum& radiance, const SampledWavelengths& wavelengths) {
+  return XyzFromSamples(wavelengths).xyz(radiance);
+}
+
+XyzFromSamples::XyzFromSamples(const SampledWavelengths& wavelengths) {
+  for (int i = 0; i < kNumWavelengths; ++i) {
+    pdf_[i] = wavelengths.pdf(i);
+    if (pdf_[i] != 0.0f) bar_[i] = xyz_bar(wavelengths.lambda_nm(i));
+  }
+}
+
+Vec3 XyzFromSamples::xyz(const SampledSpectrum& radiance) const {
   Vec3 xyz;
   for (int i = 0; i < kNumWavelengths; ++i) {
-    const float pdf = wavelengths.pdf(i);
-    if (pdf == 0.0f) continue;
-    xyz += xyz_bar(wavelengths.lambda_nm(i)) * (radiance[i] / pdf);
+    if (pdf_[i] == 0.0f) continue;
+    xyz += bar_[i] * (radiance[i] / pdf_[i]);
   }
   return xyz * float(1.0 / (kNumWavelengths * y_integral()));
 }

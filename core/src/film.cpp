@@ -125,17 +125,15 @@ void FilmTile::splat(int px, int py, double weight, Vec3 xyz, const int* bin,
 
 void FilmTile::add_sample(Vec2 film_pos, const SampledSpectrum& radiance,
                           const SampledWavelengths& wavelengths) {
-  // One bad path must not poison a pixel: drop the whole sample, weight included, so the pixel
-  // stays the mean of the valid samples.
-  if (!radiance.is_finite()) {
-    ++invalid_samples_;
-    return;
-  }
-  const Vec3 xyz = cie::xyz_from_samples(radiance, wavelengths);
-  if (!is_finite(xyz)) {  // finite radiance over a tiny pdf can still overflow
-    ++invalid_samples_;
-    return;
-  }
+  add_sample_to_each(this, 1, film_pos, &radiance, wavelengths);
+}
+
+void FilmTile::add_sample_to_each(FilmTile* tiles, int count, Vec2 film_pos, const SampledSpectrum* radiance,
+                                  const SampledWavelengths& wavelengths) {
+  // What depends on the sample's position and wavelengths only is computed once, from the first
+  // tile: all of them have its bounds and settings.
+  const FilmTile& first = tiles[0];
+  const cie::XyzFromSamples to_xyz(wavelengths);
 
   // Spectral bins. Each hero wavelength λ_i has marginal density pdf_i, so
   //   E[ 1{λ_i ∈ bin} L(λ_i) / pdf_i ] = ∫_bin L dλ   for every i,
@@ -143,54 +141,78 @@ void FilmTile::add_sample(Vec2 film_pos, const SampledSpectrum& radiance,
   // integral (after terminate_secondary the hero's pdf already carries the 1/N). Dividing by the
   // bin width turns the integral into the mean spectral radiance over the bin, in
   // W·m⁻²·sr⁻¹·nm⁻¹, which is what a spectral EXR channel at the bin centre should hold.
-  int bin[kNumWavelengths];
-  float value[kNumWavelengths];
-  if (bins_ > 0) {
+  int bin[kNumWavelengths] = {-1, -1, -1, -1};
+  if (first.bins_ > 0) {
     for (int i = 0; i < kNumWavelengths; ++i) {
       const float pdf = wavelengths.pdf(i);
-      bin[i] = -1;
-      value[i] = 0.0f;
-      if (!(pdf > 0.0f)) continue;
       const float lambda = wavelengths.lambda_nm(i);
-      if (!(lambda >= kLambdaMinNm && lambda <= kLambdaMaxNm)) continue;
-      bin[i] = std::min(int((lambda - kLambdaMinNm) * inv_bin_width_nm_), bins_ - 1);
-      value[i] = radiance[i] / pdf * (inv_bin_width_nm_ / kNumWavelengths);
-      if (!std::isfinite(value[i])) {
-        ++invalid_samples_;
-        return;
-      }
+      bin[i] = pdf > 0.0f && lambda >= kLambdaMinNm && lambda <= kLambdaMaxNm
+                   ? std::min(int((lambda - kLambdaMinNm) * first.inv_bin_width_nm_), first.bins_ - 1)
+                   : -1;
     }
   }
 
-  const float r = support_radius_;
-  // Also rejects NaN positions; beyond this range no stored pixel centre is within reach.
-  if (!(film_pos.x >= float(x0_) - r && film_pos.x <= float(x1_) + r &&
-        film_pos.y >= float(y0_) - r && film_pos.y <= float(y1_) + r))
-    return;
-
-  if (single_pixel_box_) {
+  // The pixels the filter reaches, and their weights (the filter is separable: one 1D weight per
+  // column and one per row). None when the sample lies beyond every stored pixel centre.
+  const float r = first.support_radius_;
+  bool reaches = film_pos.x >= float(first.x0_) - r && film_pos.x <= float(first.x1_) + r &&
+                 film_pos.y >= float(first.y0_) - r && film_pos.y <= float(first.y1_) + r;  // false for NaN
+  int ix0 = 0, ix1 = -1, iy0 = 0, iy1 = -1;
+  std::array<float, 2 * int(kMaxFilterRadius) + 2> wx{}, wy{};
+  if (reaches && first.single_pixel_box_) {
     // The hot path: the pixel containing the sample, weight 1.
-    const int px = int(std::floor(film_pos.x)), py = int(std::floor(film_pos.y));
-    if (px < x0_ || px >= x1_ || py < y0_ || py >= y1_) return;
-    splat(px, py, 1.0, xyz, bin, value);
-    return;
+    ix0 = ix1 = int(std::floor(film_pos.x));
+    iy0 = iy1 = int(std::floor(film_pos.y));
+    reaches = ix0 >= first.x0_ && ix0 < first.x1_ && iy0 >= first.y0_ && iy0 < first.y1_;
+    wx[0] = wy[0] = 1.0f;
+  } else if (reaches) {
+    // Pixel centres c = i + 0.5 with -r < c - pos <= r.
+    ix0 = std::max(first.x0_, int(std::floor(film_pos.x - 0.5f - r)) + 1);
+    ix1 = std::min(first.x1_ - 1, int(std::floor(film_pos.x - 0.5f + r)));
+    iy0 = std::max(first.y0_, int(std::floor(film_pos.y - 0.5f - r)) + 1);
+    iy1 = std::min(first.y1_ - 1, int(std::floor(film_pos.y - 0.5f + r)));
+    reaches = ix0 <= ix1 && iy0 <= iy1;
+    if (reaches) {
+      for (int x = ix0; x <= ix1; ++x) wx[x - ix0] = first.filter_1d(float(x) + 0.5f - film_pos.x);
+      for (int y = iy0; y <= iy1; ++y) wy[y - iy0] = first.filter_1d(float(y) + 0.5f - film_pos.y);
+    }
   }
 
-  // Pixel centres c = i + 0.5 with -r < c - pos <= r.
-  const int ix0 = std::max(x0_, int(std::floor(film_pos.x - 0.5f - r)) + 1);
-  const int ix1 = std::min(x1_ - 1, int(std::floor(film_pos.x - 0.5f + r)));
-  const int iy0 = std::max(y0_, int(std::floor(film_pos.y - 0.5f - r)) + 1);
-  const int iy1 = std::min(y1_ - 1, int(std::floor(film_pos.y - 0.5f + r)));
-  if (ix0 > ix1 || iy0 > iy1) return;
-  // The filter is separable: one 1D weight per column, reused for every row.
-  std::array<float, 2 * int(kMaxFilterRadius) + 2> wx;
-  for (int x = ix0; x <= ix1; ++x) wx[x - ix0] = filter_1d(float(x) + 0.5f - film_pos.x);
-  for (int y = iy0; y <= iy1; ++y) {
-    const float wy = filter_1d(float(y) + 0.5f - film_pos.y);
-    if (wy == 0.0f) continue;
-    for (int x = ix0; x <= ix1; ++x) {
-      const float w = wx[x - ix0] * wy;
-      if (w != 0.0f) splat(x, y, double(w), xyz, bin, value);
+  for (int k = 0; k < count; ++k) {
+    FilmTile& tile = tiles[k];
+    // One bad path must not poison a pixel: drop the whole sample, weight included, so the pixel
+    // stays the mean of the valid samples.
+    if (!radiance[k].is_finite()) {
+      ++tile.invalid_samples_;
+      continue;
+    }
+    const Vec3 xyz = to_xyz.xyz(radiance[k]);
+    if (!is_finite(xyz)) {  // finite radiance over a tiny pdf can still overflow
+      ++tile.invalid_samples_;
+      continue;
+    }
+    float value[kNumWavelengths] = {};
+    bool finite_bins = true;
+    if (tile.bins_ > 0)
+      for (int i = 0; i < kNumWavelengths; ++i) {
+        value[i] = bin[i] < 0 ? 0.0f : radiance[k][i] / wavelengths.pdf(i) * (tile.inv_bin_width_nm_ / kNumWavelengths);
+        finite_bins &= std::isfinite(value[i]);
+      }
+    if (!finite_bins) {
+      ++tile.invalid_samples_;
+      continue;
+    }
+    if (!reaches) continue;
+    if (tile.single_pixel_box_) {
+      tile.splat(ix0, iy0, 1.0, xyz, bin, value);
+      continue;
+    }
+    for (int y = iy0; y <= iy1; ++y) {
+      if (wy[y - iy0] == 0.0f) continue;
+      for (int x = ix0; x <= ix1; ++x) {
+        const float w = wx[x - ix0] * wy[y - iy0];
+        if (w != 0.0f) tile.splat(x, y, double(w), xyz, bin, value);
+      }
     }
   }
 }

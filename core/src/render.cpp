@@ -65,7 +65,7 @@ RenderStats render_tiles(const Scene& scene, const RenderSettings& settings, std
     const auto flush = [&] {
       integrand(camera_rays, w, lanes, count, L.data(), ps);
       for (int i = 0; i < count; ++i)
-        for (int k = 0; k < film_count; ++k) film_tiles[k].add_sample(film_pos[i], L[size_t(i) * film_count + k], w[i]);
+        FilmTile::add_sample_to_each(film_tiles.data(), film_count, film_pos[i], &L[size_t(i) * film_count], w[i]);
       count = 0;
     };
     for (int y = t.y0; y < t.y1; ++y) {

@@ -43,6 +43,16 @@ struct BsdfVertex {
   std::optional<BsdfSample> sample;
 };
 
+// The two delta lobes of a delta-only BSDF, each as sample() returns it when its lobe number
+// picks it: u = 0 picks reflection whenever it has any probability, u just below 1 (the largest
+// float below 1) transmission. Each slot holds what that call returns (which may be the other
+// lobe, or none) and the wavelengths as that call leaves them.
+struct DeltaLobes {
+  static constexpr float kReflectionU = 0.0f, kTransmissionU = 1.0f - 0x1p-24f;
+  std::optional<BsdfSample> reflection, transmission;
+  SampledWavelengths reflection_w, transmission_w;
+};
+
 class Bsdf {
  public:
   virtual ~Bsdf() = default;
@@ -69,6 +79,16 @@ class Bsdf {
     }
     v.sample = sample(si, wi, u1, u2, w);
     return v;
+  }
+  // Both delta lobes at once (DeltaLobes), for the integrators' split at coatings. The default
+  // calls sample() twice; a BSDF that evaluates both lobes together overrides it.
+  virtual DeltaLobes sample_delta_lobes(const SurfaceInteraction& si, Vec3 wi, Vec2 u2,
+                                        const SampledWavelengths& w) const {
+    DeltaLobes d;
+    d.reflection_w = d.transmission_w = w;
+    d.reflection = sample(si, wi, DeltaLobes::kReflectionU, u2, d.reflection_w);
+    d.transmission = sample(si, wi, DeltaLobes::kTransmissionU, u2, d.transmission_w);
+    return d;
   }
   virtual std::string to_string() const = 0;
   bool has_smooth() const { return flags() & kBsdfSmooth; }

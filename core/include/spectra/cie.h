@@ -27,6 +27,18 @@ float d65_normalized(float lambda_nm);
 // L·cmf/pdf, divided by ∫ȳ. Wavelengths with pdf 0 (terminated) are skipped.
 Vec3 xyz_from_samples(const SampledSpectrum& radiance, const SampledWavelengths& wavelengths);
 
+// The same estimate for many spectra at one set of wavelengths (the points of a one-pass sweep):
+// the colour-matching values are looked up once. xyz(r) equals xyz_from_samples(r, w) exactly.
+class XyzFromSamples {
+ public:
+  explicit XyzFromSamples(const SampledWavelengths& wavelengths);
+  Vec3 xyz(const SampledSpectrum& radiance) const;
+
+ private:
+  Vec3 bar_[kNumWavelengths];
+  float pdf_[kNumWavelengths];
+};
+
 Vec3 xyz_to_linear_srgb(Vec3 xyz);
 Vec3 linear_srgb_to_xyz(Vec3 rgb);
 

@@ -64,6 +64,12 @@ class FilmTile {
   // film_pos in continuous pixel coordinates (pixel (i,j) spans [i,i+1)×[j,j+1)).
   void add_sample(Vec2 film_pos, const SampledSpectrum& radiance,
                   const SampledWavelengths& wavelengths);
+  // add_sample of one sample's radiance for each of `count` tiles of identical bounds and
+  // settings (one film per point of a one-pass sweep), radiance[k] to tiles[k]: the filter
+  // weights and colour-matching values are computed once. Each tile gets what its add_sample
+  // would give it.
+  static void add_sample_to_each(FilmTile* tiles, int count, Vec2 film_pos, const SampledSpectrum* radiance,
+                                 const SampledWavelengths& wavelengths);
   int64_t invalid_samples() const { return invalid_samples_; }
 
  private:

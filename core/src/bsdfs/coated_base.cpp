@@ -30,34 +30,64 @@ class ThinWalledBsdf final : public Bsdf {
 
   std::optional<BsdfSample> sample(const SurfaceInteraction& si, Vec3 wi, float u1, Vec2,
                                    SampledWavelengths& w) const override {
-    // Signed: from behind, the term sees its stack in reverse order (ambient on both sides).
-    const float cos_i = std::clamp(cos_theta(wi), -1.0f, 1.0f);
-    if (!std::isfinite(cos_i)) return std::nullopt;
-    const SampledSpectrum n_ambient =
-        ambient_->dispersive() ? sample_eta(*ambient_, w) : SampledSpectrum(constant_ambient_);
-    const FresnelRT f = term_->eval(cos_i, n_ambient, SampledSpectrum(0.0f), w, si);
-    const float p_reflect = reflect_probability(f, w);
-    if (p_reflect < 0) return std::nullopt;
-    BsdfSample s;
-    s.eta = 1.0f;
-    if (u1 < p_reflect) {
-      s.wo = Vec3{-wi.x, -wi.y, wi.z};
-      s.pdf = p_reflect;
-      s.lobe = kBsdfDeltaReflection;
-      s.weight = f.R * (1.0f / p_reflect);
-    } else {
-      s.wo = -wi;
-      s.pdf = 1.0f - p_reflect;
-      s.lobe = kBsdfDeltaTransmission;
-      if (!(s.pdf > 0)) return std::nullopt;
-      s.weight = f.T * (1.0f / s.pdf);
-    }
-    return s;
+    const auto f = film_at(si, wi, w);
+    if (!f) return std::nullopt;
+    return lobe(wi, *f, u1);
+  }
+
+  // One evaluation of the film for both lobes.
+  DeltaLobes sample_delta_lobes(const SurfaceInteraction& si, Vec3 wi, Vec2, const SampledWavelengths& w) const override {
+    DeltaLobes d;
+    d.reflection_w = d.transmission_w = w;
+    const auto f = film_at(si, wi, d.reflection_w);
+    d.transmission_w = d.reflection_w;
+    if (!f) return d;
+    d.reflection = lobe(wi, *f, DeltaLobes::kReflectionU);
+    d.transmission = lobe(wi, *f, DeltaLobes::kTransmissionU);
+    return d;
   }
 
   std::string to_string() const override { return label_ + "(thin_walled, " + term_->to_string() + ")"; }
 
  private:
+  struct Film {
+    FresnelRT f;
+    float p_reflect;
+  };
+
+  // The film's R and T at `wi`, and the probability of sampling reflection; none where wi is not
+  // a direction.
+  std::optional<Film> film_at(const SurfaceInteraction& si, Vec3 wi, SampledWavelengths& w) const {
+    // Signed: from behind, the term sees its stack in reverse order (ambient on both sides).
+    const float cos_i = std::clamp(cos_theta(wi), -1.0f, 1.0f);
+    if (!std::isfinite(cos_i)) return std::nullopt;
+    const SampledSpectrum n_ambient =
+        ambient_->dispersive() ? sample_eta(*ambient_, w) : SampledSpectrum(constant_ambient_);
+    Film film{term_->eval(cos_i, n_ambient, SampledSpectrum(0.0f), w, si), 0.0f};
+    film.p_reflect = reflect_probability(film.f, w);
+    if (film.p_reflect < 0) return std::nullopt;
+    return film;
+  }
+
+  // The lobe that u1 picks.
+  static std::optional<BsdfSample> lobe(Vec3 wi, const Film& film, float u1) {
+    BsdfSample s;
+    s.eta = 1.0f;
+    if (u1 < film.p_reflect) {
+      s.wo = Vec3{-wi.x, -wi.y, wi.z};
+      s.pdf = film.p_reflect;
+      s.lobe = kBsdfDeltaReflection;
+      s.weight = film.f.R * (1.0f / film.p_reflect);
+    } else {
+      s.wo = -wi;
+      s.pdf = 1.0f - film.p_reflect;
+      s.lobe = kBsdfDeltaTransmission;
+      if (!(s.pdf > 0)) return std::nullopt;
+      s.weight = film.f.T * (1.0f / s.pdf);
+    }
+    return s;
+  }
+
   std::shared_ptr<const FresnelTerm> term_;
   std::shared_ptr<const IorSpectrum> ambient_;
   std::string label_;

@@ -87,9 +87,10 @@ class PathIntegrator final : public Integrator {
                         const Bsdf& bsdf, Vec3 wi, Vec2 u_dir, SampledWavelengths& w, Sampler& sampler,
                         PathStats& stats) const {
     SampledSpectrum L(0.0f);
-    for (const DeltaLobeChoice& lobe : kDeltaLobeChoices) {
-      SampledWavelengths wb = w;
-      const std::optional<BsdfSample> bs = bsdf.sample(si, wi, lobe.u, u_dir, wb);
+    const DeltaLobes lobes = bsdf.sample_delta_lobes(si, wi, u_dir, w);
+    for (const DeltaBranch& lobe : branches_of(lobes)) {
+      SampledWavelengths wb = lobe.w;
+      const std::optional<BsdfSample>& bs = lobe.sample;
       if (!bs || bs->lobe != lobe.lobe || !(bs->pdf > 0)) continue;
       if (!w.secondary_terminated() && wb.secondary_terminated()) ++stats.secondary_terminated;
       PathState branch = p;

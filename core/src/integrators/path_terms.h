@@ -1,6 +1,8 @@
 #pragma once
 // Throughput terms shared by the path integrator and its one-pass form for sweeps.
+#include <array>
 #include <cmath>
+#include <optional>
 
 #include "spectra/bsdf.h"
 #include "spectra/sampled_spectrum.h"
@@ -29,13 +31,20 @@ inline SampledSpectrum for_parent_wavelengths(const SampledSpectrum& L, const Sa
   return out;
 }
 
-// The lobe choices under which a delta-only BSDF's sample() takes each delta lobe: u = 0 picks
-// reflection whenever it has any probability, u just below 1 (the largest float below 1) transmission.
-struct DeltaLobeChoice {
-  float u;
+// The delta lobes of DeltaLobes (bsdf.h) as a list, for the loops of the integrators' splits.
+struct DeltaBranch {
   unsigned lobe;
+  const std::optional<BsdfSample>& sample;
+  const SampledWavelengths& w;
 };
-inline const DeltaLobeChoice kDeltaLobeChoices[2] = {{0.0f, kBsdfDeltaReflection},
-                                                     {1.0f - 0x1p-24f, kBsdfDeltaTransmission}};
+inline std::array<DeltaBranch, 2> branches_of(const DeltaLobes& d) {
+  return {DeltaBranch{kBsdfDeltaReflection, d.reflection, d.reflection_w},
+          DeltaBranch{kBsdfDeltaTransmission, d.transmission, d.transmission_w}};
+}
+
+// The lobe number with which sample() picks delta lobe `lobe` whenever it has any probability.
+inline float delta_lobe_u(unsigned lobe) {
+  return lobe == kBsdfDeltaTransmission ? DeltaLobes::kTransmissionU : DeltaLobes::kReflectionU;
+}
 
 }  // namespace spectra

@@ -102,11 +102,11 @@ class OnePassPathIntegrator final : public OnePassIntegrator {
     return true;
   }
 
-  // The delta lobe `choice` of every point's BSDF at `si`: the sample (of the first point that
+  // The delta lobe `lobe` of every point's BSDF at `si`: the sample (of the first point that
   // has the lobe; they share its direction), and each point's value f·|cos θo| / δ in `value`
   // (0 where the point lacks the lobe). Returns no sample when no point has it.
   static std::optional<BsdfSample> delta_lobe(const SweepPoints& points, int shape, const SurfaceInteraction& si,
-                                              Vec3 wi, const DeltaLobeChoice& choice, Vec2 u_dir,
+                                              Vec3 wi, unsigned lobe, Vec2 u_dir,
                                               SampledWavelengths& w, std::vector<SampledSpectrum>& value,
                                               float* mean_probability) {
     const int n = points.count();
@@ -116,8 +116,8 @@ class OnePassPathIntegrator final : public OnePassIntegrator {
     value.assign(size_t(n), SampledSpectrum(0.0f));
     for (int k = 0; k < n; ++k) {
       SampledWavelengths wk = w;
-      const std::optional<BsdfSample> bs = points.bsdf(k, shape).sample(si, wi, choice.u, u_dir, wk);
-      if (!bs || bs->lobe != choice.lobe || !(bs->pdf > 0)) continue;
+      const std::optional<BsdfSample> bs = points.bsdf(k, shape).sample(si, wi, delta_lobe_u(lobe), u_dir, wk);
+      if (!bs || bs->lobe != lobe || !(bs->pdf > 0)) continue;
       value[size_t(k)] = bs->weight * bs->pdf;
       probability += bs->pdf;
       if (!first) first = bs, first_w = wk;
@@ -127,27 +127,38 @@ class OnePassPathIntegrator final : public OnePassIntegrator {
     return first;
   }
 
-  // PathIntegrator::split for every point.
+  // PathIntegrator::split for every point. Where the BSDF varies, each point evaluates both
+  // lobes (Bsdf::sample_delta_lobes) and its value goes to its own branch throughput; the
+  // branch follows the first point that has the lobe (they share its direction).
   void split(const Scene& scene, const SweepPoints& points, const PathState& p, const SurfaceInteraction& si,
              int shape, Vec3 wi, Vec2 u_dir, SampledWavelengths& w, Sampler& sampler, PathStats& stats,
              SampledSpectrum* L) const {
     const int n = points.count();
     const Bsdf& bsdf = *si.shape->bsdf;
     const bool varies = points.bsdf_varies(shape);
+    std::vector<DeltaLobes> lobes;
+    if (varies)
+      for (int k = 0; k < n; ++k) lobes.push_back(points.bsdf(k, shape).sample_delta_lobes(si, wi, u_dir, w));
+    else
+      lobes.push_back(bsdf.sample_delta_lobes(si, wi, u_dir, w));
     std::vector<SampledSpectrum> branch_beta(static_cast<size_t>(n)), branch_L(static_cast<size_t>(n)),
         split_L(static_cast<size_t>(n), SampledSpectrum(0.0f));
-    for (const DeltaLobeChoice& lobe : kDeltaLobeChoices) {
-      SampledWavelengths wb = w;
+    for (int b = 0; b < 2; ++b) {
       Weights weight;
-      std::optional<BsdfSample> bs;
-      if (varies) {
-        weight.varies = true;
-        bs = delta_lobe(points, shape, si, wi, lobe, u_dir, wb, weight.per_point, nullptr);
-      } else {
-        bs = bsdf.sample(si, wi, lobe.u, u_dir, wb);
-        if (bs) weight.common = bs->weight * bs->pdf;
+      weight.varies = varies;
+      if (varies) weight.per_point.assign(size_t(n), SampledSpectrum(0.0f));
+      const BsdfSample* bs = nullptr;
+      const SampledWavelengths* bw = nullptr;
+      for (size_t k = 0; k < lobes.size(); ++k) {
+        const DeltaBranch lobe = branches_of(lobes[k])[size_t(b)];
+        if (!lobe.sample || lobe.sample->lobe != lobe.lobe || !(lobe.sample->pdf > 0)) continue;
+        const SampledSpectrum value = lobe.sample->weight * lobe.sample->pdf;
+        if (varies) weight.per_point[k] = value;
+        else weight.common = value;
+        if (!bs) bs = &*lobe.sample, bw = &lobe.w;
       }
-      if (!bs || bs->lobe != lobe.lobe || !(bs->pdf > 0)) continue;
+      if (!bs) continue;
+      SampledWavelengths wb = *bw;
       if (!w.secondary_terminated() && wb.secondary_terminated()) ++stats.secondary_terminated;
       PathState branch = p;
       std::copy(p.beta, p.beta + n, branch_beta.begin());
@@ -403,10 +414,9 @@ class OnePassPathIntegrator final : public OnePassIntegrator {
     weight.varies = true;
     if (!bs) return std::nullopt;
     if (bs->lobe & kBsdfDelta) {
-      const DeltaLobeChoice& choice = kDeltaLobeChoices[bs->lobe == kBsdfDeltaTransmission ? 1 : 0];
       float probability = 0;
       SampledWavelengths wd = w;
-      if (!delta_lobe(points, shape, si, wi, choice, u_dir, wd, weight.per_point, &probability) || !(probability > 0))
+      if (!delta_lobe(points, shape, si, wi, bs->lobe, u_dir, wd, weight.per_point, &probability) || !(probability > 0))
         return std::nullopt;
       for (SampledSpectrum& v : weight.per_point) v *= 1.0f / probability;
       bs->pdf = probability;

@@ -33,15 +33,15 @@ std::string bsdf_sampling_difference(const SweepPoints& points, int shape) {
   for (float c : kProbeCosines) {
     const Vec3 wi(std::sqrt(1 - c * c), 0.0f, c);
     for (float u_w : kProbeWavelengths) {
-      for (const DeltaLobeChoice& choice : kDeltaLobeChoices) {
-        if (!(ref.flags() & choice.lobe)) continue;
+      for (const unsigned lobe : {unsigned(kBsdfDeltaReflection), unsigned(kBsdfDeltaTransmission)}) {
+        if (!(ref.flags() & lobe)) continue;
         bool have = false;
         Vec3 wo;
         bool terminated = false;
         for (int k = 0; k < points.count(); ++k) {
           SampledWavelengths w = SampledWavelengths::sample(u_w);
-          const auto bs = points.bsdf(k, shape).sample(si, wi, choice.u, Vec2(0.5f, 0.5f), w);
-          if (!bs || bs->lobe != choice.lobe || !(bs->pdf > 0)) continue;
+          const auto bs = points.bsdf(k, shape).sample(si, wi, delta_lobe_u(lobe), Vec2(0.5f, 0.5f), w);
+          if (!bs || bs->lobe != lobe || !(bs->pdf > 0)) continue;
           if (!have) {
             have = true, wo = bs->wo, terminated = w.secondary_terminated();
           } else if (!same_direction(wo, bs->wo) || terminated != w.secondary_terminated()) {
