@@ -1,5 +1,5 @@
 # One GoogleTest binary per suite file (tests/core/foo_test.cpp mirrors core/src/foo.cpp).
-set(SPECTRA_SLOW_TESTS cbox_regression_test showcase_scenes_test peer_image_test flat_film_render_test)
+set(SPECTRA_SLOW_TESTS cbox_regression_test showcase_scenes_test showcase_golden_test peer_image_test flat_film_render_test)
 file(GLOB SPECTRA_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.cpp)
 foreach(_src ${SPECTRA_CORE_TESTS})
   get_filename_component(_name ${_src} NAME_WE)
@@ -19,6 +19,9 @@ foreach(_src ${SPECTRA_CORE_TESTS})
     set_tests_properties(${_name} PROPERTIES LABELS core TIMEOUT 900)
   endif()
 endforeach()
+# The golden images' SHA-256 (OpenSSL is also the service's digest).
+find_package(OpenSSL REQUIRED)
+target_link_libraries(showcase_golden_test PRIVATE OpenSSL::Crypto)
 
 # The render job service: an in-process server on a loopback port per suite.
 if(SPECTRA_BUILD_SERVICE)
