@@ -9,7 +9,8 @@ foreach(_src ${SPECTRA_CORE_TESTS})
   target_compile_definitions(${_name} PRIVATE
     SPECTRA_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     SPECTRA_SCENES_DIR="${CMAKE_SOURCE_DIR}/scenes"
-    SPECTRA_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
+    SPECTRA_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared"
+    SPECTRA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   add_test(NAME ${_name} COMMAND ${_name})
   # Image and statistics suites take minutes under the sanitizers; scripts/test runs them in the
   # Release pass and everything else in both passes.

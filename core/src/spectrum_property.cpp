@@ -4,13 +4,14 @@
 #include <cstdio>
 
 #include "spectra/blackbody.h"
+#include "spectra/plugin_registry.h"
 #include "textures/texture_node.h"
 
 namespace spectra {
 
 namespace {
 
-enum class Role { Reflectance, Illuminant, Unbounded };
+using Role = SpectrumRole;
 
 std::shared_ptr<Spectrum> from_values(const SceneNode& node, const SourceLocation& loc,
                                       const std::string& name, const std::vector<double>& l,
@@ -42,52 +43,6 @@ std::vector<double> number_list(const SceneNode& s, const std::string& key) {
     start = end + 1;
   }
   return out;
-}
-
-std::shared_ptr<Spectrum> from_plugin(const SceneNode& parent, const SceneNode& s, Role role) {
-  if (s.type == "uniform") return make_uniform_spectrum(float(s.get_float("value", 1.0)));
-  if (s.type == "d65") return make_d65_spectrum(float(s.get_float("scale", 1.0)));
-  if (s.type == "srgb" || s.type == "srgb_d65") {
-    const Property* p = s.find("color");
-    if (!p) throw SceneError(s.loc, s.describe() + ": missing parameter 'color'");
-    if (s.type == "srgb_d65" || role == Role::Illuminant) return make_rgb_illuminant_spectrum(p->vec);
-    return make_rgb_reflectance_spectrum(p->vec);
-  }
-  if (s.type == "irregular") {
-    // Mitsuba: comma-separated strings `wavelengths` and `values`.
-    const auto l = number_list(s, "wavelengths"), v = number_list(s, "values");
-    if (l.size() != v.size())
-      throw SceneError(s.loc, s.describe() + ": 'wavelengths' and 'values' differ in length");
-    return from_values(parent, s.loc, "values", l, v);
-  }
-  if (s.type == "regular") {
-    const double lo = s.get_float("wavelength_min", kLambdaMinNm), hi = s.get_float("wavelength_max", kLambdaMaxNm);
-    const std::vector<double> v = number_list(s, "values");
-    if (v.size() < 2 || !(hi > lo)) throw SceneError(s.loc, s.describe() + ": needs 2+ values over a positive range");
-    std::vector<double> l(v.size());
-    for (size_t i = 0; i < v.size(); ++i) l[i] = lo + (hi - lo) * double(i) / double(v.size() - 1);
-    return from_values(parent, s.loc, "values", l, v);
-  }
-  if (s.type == "blackbody") {
-    const double temperature_K = s.get_float("temperature");
-    const std::string normalize = s.get_string("normalize", "none");
-    const double scale = s.get_float("scale", 1.0);
-    auto at = [&](const char* key) { const Property* p = s.find(key); return p ? p->loc : s.loc; };
-    BlackbodyNormalization n;
-    if (normalize == "none") n = BlackbodyNormalization::Raw;
-    else if (normalize == "peak") n = BlackbodyNormalization::PeakOne;
-    else if (normalize == "luminance") n = BlackbodyNormalization::Luminance;
-    else throw SceneError(at("normalize"), s.describe() + ": parameter 'normalize': '" + normalize +
-                                               "' is not one of none, peak, luminance");
-    try {
-      return make_blackbody_spectrum(temperature_K, n, scale);
-    } catch (const std::invalid_argument& e) {
-      const bool about_scale = std::string(e.what()).find("'scale'") != std::string::npos;
-      throw SceneError(at(about_scale ? "scale" : "temperature"), s.describe() + ": " + e.what());
-    }
-  }
-  throw SceneError(s.loc, "unknown spectrum plugin '" + s.type +
-                              "' (supported: uniform, regular, irregular, d65, srgb, srgb_d65, blackbody)");
 }
 
 // 1e+20 and 3e+38 rather than std::to_string's 39 digits.
@@ -125,7 +80,7 @@ std::shared_ptr<Spectrum> read(const SceneNode& node, const std::string& name, f
   } else if (auto child = node.child_named(name)) {
     loc = child->loc;
     if (child->category == "spectrum") {
-      result = from_plugin(node, *child, role);
+      result = spectrum_plugins().build(*child, role);
     } else {
       throw SceneError(child->loc, node.describe() + ": parameter '" + name + "': " + child->category + " '" +
                                        child->type + "' is not supported here yet");
@@ -232,6 +187,91 @@ namespace spectra {
 
 std::vector<double> number_list_property(const SceneNode& node, const std::string& name) {
   return number_list(node, name);
+}
+
+}  // namespace spectra
+
+namespace spectra {
+
+Plugin<SpectrumFactory> uniform_spectrum_plugin() {
+  return {"uniform", [](const SceneNode& s, Role) { return make_uniform_spectrum(float(s.get_float("value", 1.0))); },
+          "The same value at every wavelength.", {{"value", "float", "1", "the value"}}};
+}
+
+Plugin<SpectrumFactory> d65_spectrum_plugin() {
+  return {"d65", [](const SceneNode& s, Role) { return make_d65_spectrum(float(s.get_float("scale", 1.0))); },
+          "CIE standard illuminant D65 of unit luminance.", {{"scale", "float", "1", "factor on the spectrum"}}};
+}
+
+namespace {
+
+std::shared_ptr<Spectrum> srgb(const SceneNode& s, Role role) {
+  const Property* p = s.find("color");
+  if (!p) s.fail("", "missing parameter 'color'");
+  if (s.type == "srgb_d65" || role == Role::Illuminant) return make_rgb_illuminant_spectrum(p->vec);
+  return make_rgb_reflectance_spectrum(p->vec);
+}
+
+}  // namespace
+
+Plugin<SpectrumFactory> srgb_spectrum_plugin() {
+  return {"srgb", srgb,
+          "An sRGB colour upsampled (Jakob & Hanika 2019); as an illuminant, times D65.",
+          {{"color", "rgb", "required", "linear sRGB components, ≥ 0 (≤ 1 for a reflectance)"}}};
+}
+
+Plugin<SpectrumFactory> srgb_d65_spectrum_plugin() {
+  return {"srgb_d65", srgb, "An sRGB colour upsampled times D65, whatever the role.",
+          {{"color", "rgb", "required", "linear sRGB components, ≥ 0"}}};
+}
+
+Plugin<SpectrumFactory> irregular_spectrum_plugin() {
+  return {"irregular",
+          [](const SceneNode& s, Role) {
+            // Mitsuba: comma-separated strings `wavelengths` and `values`.
+            const auto l = number_list(s, "wavelengths"), v = number_list(s, "values");
+            if (l.size() != v.size()) s.fail("", "'wavelengths' and 'values' differ in length");
+            return from_values(s, s.loc, "values", l, v);
+          },
+          "Values at given wavelengths, linear in between and 0 outside.",
+          {{"wavelengths", "string", "required", "comma-separated wavelengths in nm, increasing"},
+           {"values", "string", "required", "comma-separated values, one per wavelength"}}};
+}
+
+Plugin<SpectrumFactory> regular_spectrum_plugin() {
+  return {"regular",
+          [](const SceneNode& s, Role) {
+            const double lo = s.get_float("wavelength_min", kLambdaMinNm), hi = s.get_float("wavelength_max", kLambdaMaxNm);
+            const std::vector<double> v = number_list(s, "values");
+            if (v.size() < 2 || !(hi > lo)) s.fail("", "needs 2+ values over a positive range");
+            std::vector<double> l(v.size());
+            for (size_t i = 0; i < v.size(); ++i) l[i] = lo + (hi - lo) * double(i) / double(v.size() - 1);
+            return from_values(s, s.loc, "values", l, v);
+          },
+          "Values at equally spaced wavelengths, linear in between and 0 outside.",
+          {{"wavelength_min", "float", "360", "first wavelength, nm"},
+           {"wavelength_max", "float", "830", "last wavelength, nm"},
+           {"values", "string", "required", "comma-separated values, at least 2"}}};
+}
+
+Plugin<SpectrumFactory> blackbody_spectrum_plugin() {
+  return {"blackbody",
+          [](const SceneNode& s, Role) {
+            const double temperature_K = s.get_float("temperature");
+            const std::string normalize = s.get_string("normalize", "none");
+            const double scale = s.get_float("scale", 1.0);
+            BlackbodyNormalization n = BlackbodyNormalization::Raw;
+            if (normalize == "peak") n = BlackbodyNormalization::PeakOne;
+            else if (normalize == "luminance") n = BlackbodyNormalization::Luminance;
+            else if (normalize != "none") s.fail("normalize", "'" + normalize + "' is not one of none, peak, luminance");
+            // make_blackbody_spectrum's refusals name the parameter (temperature or scale).
+            return make_blackbody_spectrum(temperature_K, n, scale);
+          },
+          "Planck's law in W·m⁻²·sr⁻¹·nm⁻¹ (blackbody.h), optionally normalised.",
+          {{"temperature", "float", "required", "black-body temperature in kelvin, in [1, 1e7]"},
+           {"normalize", "string", "none", "none (raw Planck radiance, Mitsuba 3's), peak (maximum over 360–830 nm is 1) "
+                                           "or luminance (CIE Y = 1)"},
+           {"scale", "float", "1", "factor applied after normalisation, finite and ≥ 0"}}};
 }
 
 }  // namespace spectra

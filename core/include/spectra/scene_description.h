@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "spectra/cancel_token.h"
 #include "spectra/input_limits.h"
 #include "spectra/scene_error.h"
 #include "spectra/transform.h"
@@ -91,8 +92,33 @@ struct SceneNode {
   // SceneError for the first property or child nobody read, searched depth first.
   void check_all_used() const;
 
+  // The one way a plugin refuses its input: a SceneError at the file:line of `parameter` (the
+  // property, else the nested plugin given for it, else this node), reading
+  // "<describe()>: parameter '<parameter>': <message>". An empty `parameter` blames the node.
+  [[noreturn]] void fail(const std::string& parameter, const std::string& message) const;
+  // Runs a library call (a make_* factory, a file reader) whose refusal is about `parameter`:
+  // its std::invalid_argument or std::runtime_error becomes fail(parameter, what()). A
+  // SceneError (and Cancelled) passes through unchanged.
+  template <typename F>
+  auto with_parameter(const std::string& parameter, F&& f) const -> decltype(f());
+
   mutable bool used = false;
 };
+
+template <typename F>
+auto SceneNode::with_parameter(const std::string& parameter, F&& f) const -> decltype(f()) {
+  try {
+    return f();
+  } catch (const SceneError&) {
+    throw;
+  } catch (const Cancelled&) {
+    throw;
+  } catch (const std::invalid_argument& e) {
+    fail(parameter, e.what());
+  } catch (const std::runtime_error& e) {
+    fail(parameter, e.what());
+  }
+}
 
 struct SceneDescription {
   std::shared_ptr<SceneNode> root;  // category "scene"

@@ -4,10 +4,7 @@
 #include <cmath>
 
 #include "bsdfs/ior_parameter.h"
-#include "spectra/bsdfs/conductor.h"
-#include "spectra/bsdfs/dielectric.h"
-#include "spectra/bsdfs/roughconductor.h"
-#include "spectra/bsdfs/roughdielectric.h"
+#include "spectra/plugin_registry.h"
 #include "spectra/scene_error.h"
 
 namespace spectra {
@@ -75,7 +72,7 @@ std::unique_ptr<Bsdf> build_coated_base(const SceneNode& node, const std::vector
                                         std::shared_ptr<const FresnelTerm> term, const std::string& label) {
   const Property* thin_walled_p = node.find("thin_walled");
   const bool thin_walled = node.get_bool("thin_walled", false);
-  const char* kBases = "dielectric, conductor, roughdielectric or roughconductor";
+  const std::string supported_bases = coated_base_plugins().supported();
   if (thin_walled) {
     if (!bases.empty())
       throw SceneError(bases.front()->loc, node.describe() + ": parameter 'thin_walled' is true (at " +
@@ -84,23 +81,15 @@ std::unique_ptr<Bsdf> build_coated_base(const SceneNode& node, const std::vector
     return make_thin_walled_bsdf(std::move(term), label);
   }
   if (bases.empty())
-    throw SceneError(node.loc, node.describe() + ": missing base: nest a " + std::string(kBases) +
+    throw SceneError(node.loc, node.describe() + ": missing base: nest a " + supported_bases +
                                    " bsdf, or set the boolean 'thin_walled' to true for a free-standing film");
   if (bases.size() > 1)
     throw SceneError(bases[1]->loc, node.describe() + ": takes one base bsdf, got a second one");
   const SceneNode& base = *bases.front();
-  try {
-    if (base.type == "dielectric") return build_dielectric_bsdf(base, std::move(term));
-    if (base.type == "conductor") return build_conductor_bsdf(base, std::move(term));
-    if (base.type == "roughdielectric") return build_roughdielectric_bsdf(base, std::move(term));
-    if (base.type == "roughconductor") return build_roughconductor_bsdf(base, std::move(term));
-  } catch (const SceneError&) {
-    throw;
-  } catch (const std::invalid_argument& e) {
-    throw SceneError(base.loc, base.describe() + ": " + e.what());
-  }
-  throw SceneError(base.loc, node.describe() + ": the base bsdf '" + base.type + "' cannot take a coating (use " +
-                                 kBases + ")");
+  if (!coated_base_plugins().find(base.type))
+    throw SceneError(base.loc, node.describe() + ": the base bsdf '" + base.type + "' cannot take a coating (use " +
+                                   supported_bases + ")");
+  return coated_base_plugins().build(base, std::move(term));
 }
 
 }  // namespace spectra

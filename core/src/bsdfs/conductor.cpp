@@ -8,6 +8,7 @@
 #include "spectra/embedded_data.h"
 #include "spectra/fresnel.h"
 #include "spectra/spectrum_property.h"
+#include "spectra/plugin_registry.h"
 
 namespace spectra {
 
@@ -132,6 +133,15 @@ std::unique_ptr<Bsdf> build_conductor_bsdf(const SceneNode& node, std::shared_pt
   ConductorIndex index = conductor_index_parameter(node);
   return make_conductor_bsdf(std::move(index.eta), std::move(index.k),
                              reflectance_property(node, "specular_reflectance", 1.0f), std::move(coating));
+}
+
+Plugin<BsdfFactory> conductor_plugin() {
+  return {"conductor",
+          [](const SceneNode& node, BuildContext&) -> std::shared_ptr<const Bsdf> {
+            return build_conductor_bsdf(node);
+          },
+          "A smooth metal: the exact complex Fresnel reflectance of n + ik.",
+          conductor_index_docs()};
 }
 
 }  // namespace spectra

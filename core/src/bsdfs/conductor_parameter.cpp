@@ -6,6 +6,7 @@
 
 #include "spectra/scene_error.h"
 #include "spectra/spectrum_property.h"
+#include "spectra/plugin_registry.h"
 
 namespace spectra {
 
@@ -54,6 +55,13 @@ ConductorIndex conductor_index_parameter(const SceneNode& node) {
     fail(e.what());
   }
   return {};  // unreachable
+}
+
+std::vector<ParameterDoc> conductor_index_docs() {
+  return {{"material", "string", "none", "Au, Ag, Cu, Al (tables in core/data/conductors), or none = ideal mirror"},
+          {"eta", "spectrum, float", "0", "real part n(λ) of the index (instead of material)"},
+          {"k", "spectrum, float", "1", "imaginary part k(λ) ≥ 0 (instead of material)"},
+          {"specular_reflectance", "spectrum, rgb, float", "1", "factor in [0, 1] (not physical, as Mitsuba)"}};
 }
 
 }  // namespace spectra

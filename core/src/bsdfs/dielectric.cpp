@@ -8,6 +8,7 @@
 #include "spectra/fresnel.h"
 #include "spectra/scene_error.h"
 #include "spectra/spectrum_property.h"
+#include "spectra/plugin_registry.h"
 
 namespace spectra {
 
@@ -182,6 +183,19 @@ std::unique_ptr<Bsdf> build_dielectric_bsdf(const SceneNode& node, std::shared_p
     throw SceneError(p ? p->loc : child ? child->loc : node.loc,
                      node.describe() + ": parameter 'sigma_a': " + e.what());
   }
+}
+
+Plugin<BsdfFactory> dielectric_plugin() {
+  return {"dielectric",
+          [](const SceneNode& node, BuildContext&) -> std::shared_ptr<const Bsdf> {
+            return build_dielectric_bsdf(node);
+          },
+          "A smooth dielectric interface, dispersive if its index is; an absorbing interior with sigma_a.",
+          {{"int_ior", "float, string or spectrum", "bk7 (1.5046)", "interior index: " + ior_forms()},
+           {"ext_ior", "same", "air (1.000277)", "exterior index, same forms"},
+           {"specular_reflectance", "spectrum, rgb, float", "1", "factor on reflection, in [0, 1] (not physical, as Mitsuba)"},
+           {"specular_transmittance", "spectrum, rgb, float", "1", "factor on refraction, in [0, 1]"},
+           {"sigma_a", "spectrum, rgb, float", "0", "absorption coefficient of the interior per unit scene length, ≥ 0 (our extension)"}}};
 }
 
 }  // namespace spectra

@@ -2,6 +2,8 @@
 
 #include "bsdfs/one_pass_bsdf.h"
 #include "spectra/warp.h"
+#include "spectra/plugin_registry.h"
+#include "spectra/spectrum_property.h"
 
 namespace spectra {
 
@@ -61,6 +63,15 @@ std::unique_ptr<Bsdf> make_diffuse_bsdf(std::shared_ptr<const Texture> reflectan
 
 std::unique_ptr<Bsdf> make_diffuse_bsdf(std::shared_ptr<Spectrum> reflectance) {
   return make_diffuse_bsdf(make_constant_texture(std::move(reflectance)));
+}
+
+Plugin<BsdfFactory> diffuse_plugin() {
+  return {"diffuse",
+          [](const SceneNode& node, BuildContext&) -> std::shared_ptr<const Bsdf> {
+            return make_diffuse_bsdf(reflectance_texture(node, "reflectance", 0.5f));
+          },
+          "An ideal Lambertian reflector, one-sided as in Mitsuba 3.",
+          {{"reflectance", "spectrum, rgb, float, texture", "0.5", "albedo ρ(λ), in [0, 1]"}}};
 }
 
 }  // namespace spectra

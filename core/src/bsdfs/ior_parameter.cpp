@@ -6,6 +6,7 @@
 
 #include "bsdfs/ior_spectrum_node.h"
 #include "spectra/scene_error.h"
+#include "spectra/plugin_registry.h"
 
 namespace spectra {
 
@@ -73,6 +74,10 @@ std::shared_ptr<const IorSpectrum> ext_ior_parameter(const SceneNode& node, bool
   if (!coated) return ior_parameter(node, "ext_ior", default_eta);
   reject_coated_ext_ior(node);
   return nullptr;
+}
+
+std::string ior_forms() {
+  return "a number, a Mitsuba name (vacuum, air, water, bk7, diamond, ...), \"glass:<name>\" for a dispersive glass (bk7, fused-silica, sapphire, diamond, water, sf11), a nested sellmeier, cauchy, irregular or uniform spectrum, or a tabulated spectrum";
 }
 
 }  // namespace spectra

@@ -39,4 +39,7 @@ inline SampledSpectrum sample_eta(const IorSpectrum& ior, const SampledWavelengt
   return s;
 }
 
+// The forms ior_parameter reads, for the parameter tables (plugin_registry.h).
+std::string ior_forms();
+
 }  // namespace spectra

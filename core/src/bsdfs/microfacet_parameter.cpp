@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "spectra/scene_error.h"
+#include "spectra/plugin_registry.h"
 
 namespace spectra {
 
@@ -47,6 +48,16 @@ MicrofacetDistribution microfacet_parameter(const SceneNode& node) {
                                    "' needs '" + (has_u ? "alpha_v" : "alpha_u") + "' too (anisotropic roughness)");
   if (has_u) return MicrofacetDistribution(roughness(node, "alpha_u"), roughness(node, "alpha_v"), sample_visible, type);
   return MicrofacetDistribution(0.1f, 0.1f, sample_visible, type);  // Mitsuba 3's default roughness
+}
+
+std::vector<ParameterDoc> microfacet_parameter_docs(bool anisotropic) {
+  std::vector<ParameterDoc> p = {{"distribution", "string", "beckmann", "beckmann (as Mitsuba 3) or ggx (microfacet.h)"},
+                                 {"alpha", "float", "0.1", "isotropic roughness (≥ 0, raised to 1e-4)"}};
+  if (anisotropic)
+    p.push_back({"alpha_u, alpha_v", "float", "—",
+                 "anisotropic roughness along the tangent / bitangent; both or neither, not with alpha"});
+  p.push_back({"sample_visible", "boolean", "true", "sample visible normals (Heitz 2018) or D(m) cos θm"});
+  return p;
 }
 
 }  // namespace spectra

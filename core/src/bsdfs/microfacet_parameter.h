@@ -11,11 +11,17 @@
 // | sample_visible   | boolean | true    | sample visible normals (Heitz 2018 GGX, Heitz & d'Eon 2014 Beckmann) or D(m) cos θm |
 //
 // Roughness textures are not supported (SceneError naming the parameter).
+#include <vector>
+
 #include "spectra/microfacet.h"
+#include "spectra/plugin_registry.h"
 #include "spectra/scene_description.h"
 
 namespace spectra {
 
 MicrofacetDistribution microfacet_parameter(const SceneNode& node);
+// The rows of the table above for a plugin's parameter table (plugin_registry.h); without
+// alpha_u / alpha_v for an isotropic-only plugin.
+std::vector<ParameterDoc> microfacet_parameter_docs(bool anisotropic);
 
 }  // namespace spectra

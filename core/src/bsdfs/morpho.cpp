@@ -12,6 +12,7 @@
 #include "spectra/scene_error.h"
 #include "spectra/spectrum_property.h"
 #include "spectra/warp.h"
+#include "spectra/plugin_registry.h"
 
 namespace spectra {
 
@@ -298,6 +299,22 @@ std::unique_ptr<Bsdf> build_morpho_bsdf(const SceneNode& node) {
     }
   }
   return make_morpho_bsdf(p);
+}
+
+Plugin<BsdfFactory> morpho_plugin() {
+  return {"morpho",
+          [](const SceneNode& node, BuildContext&) -> std::shared_ptr<const Bsdf> {
+            return build_morpho_bsdf(node);
+          },
+          "The structural blue of Morpho butterfly wing scales: a lamellar multilayer on tilted ridges over a melanin base.",
+          {{"cuticle_ior", "float", "1.56", "real index n of the lamellae (chitin cuticle), > 0"},
+           {"cuticle_k", "float", "0.06", "extinction coefficient k of the cuticle, ≥ 0"},
+           {"cuticle_thickness_nm", "float", "80", "thickness of one lamella, nm, in [0, 5000]"},
+           {"air_thickness_nm", "float", "120", "air gap between lamellae, nm, in [0, 5000]"},
+           {"lamellae", "integer", "6", "cuticle lamellae per ridge, in [1, 64]"},
+           {"alpha_along", "float", "0.065", "slope spread along the ridges (uv tangent u), in [0.001, 2]"},
+           {"alpha_across", "float", "0.47", "slope spread across the ridges, in [0.001, 2]"},
+           {"pigment_reflectance", "spectrum, rgb, float", "0.05", "albedo of the melanin base under the scales, in [0, 1]"}}};
 }
 
 }  // namespace spectra

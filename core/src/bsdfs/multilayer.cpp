@@ -13,6 +13,7 @@
 #include "optics/multilayer_lanes.h"
 #include "spectra/multilayer.h"
 #include "spectra/scene_error.h"
+#include "spectra/plugin_registry.h"
 
 namespace spectra {
 
@@ -196,6 +197,30 @@ std::unique_ptr<Bsdf> build_multilayer_bsdf(const SceneNode& node) {
     throw SceneError(node.loc, node.describe() + ": " + e.what());
   }
   return build_coated_base(node, bases, std::move(term), "multilayer");
+}
+
+Plugin<BsdfFactory> multilayer_plugin() {
+  return {"multilayer",
+          [](const SceneNode& node, BuildContext&) -> std::shared_ptr<const Bsdf> {
+            return build_multilayer_bsdf(node);
+          },
+          "A stack of thin layers (transfer-matrix method) over a base, or free-standing; each layer a nested bsdf of type layer.",
+          {{"ext_ior", "float, string", "1", "exterior index: " + ior_forms()},
+           {"repeat", "integer", "1", "how many times the layer list is stacked, ≥ 1"},
+           {"thin_walled", "boolean", "false", "free-standing stack with ext_ior on both sides (no base)"},
+           {"(children)", "bsdf layer", "required", "the layers, outermost first; at most 256 after repeat"},
+           {"(child)", "bsdf", "none", "the base: " + coated_base_plugins().supported()}}};
+}
+
+Plugin<BsdfFactory> layer_plugin() {
+  return {"layer",
+          [](const SceneNode& node, BuildContext&) -> std::shared_ptr<const Bsdf> {
+            node.fail("", "a layer is only valid nested in a <bsdf type=\"multilayer\">");
+          },
+          "One layer of a multilayer stack; valid only nested in a multilayer.",
+          {{"ior", "float, string", "required", "layer index, same forms as ext_ior (dispersive allowed)"},
+           {"k", "float", "0", "extinction coefficient, ≥ 0"},
+           {"thickness", "float", "required", "geometric thickness in nm, in [0, 20000]"}}};
 }
 
 }  // namespace spectra

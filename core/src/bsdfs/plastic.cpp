@@ -9,6 +9,7 @@
 #include "bsdfs/plastic_parameters.h"
 #include "spectra/fresnel.h"
 #include "spectra/warp.h"
+#include "spectra/plugin_registry.h"
 
 namespace spectra {
 
@@ -126,6 +127,19 @@ std::unique_ptr<Bsdf> make_plastic_bsdf(float eta, std::shared_ptr<const Texture
 std::unique_ptr<Bsdf> build_plastic_bsdf(const SceneNode& node) {
   const PlasticParameters p = read_plastic_parameters(node);
   return make_plastic_bsdf(p.eta, p.diffuse_reflectance, p.specular_reflectance, p.nonlinear);
+}
+
+Plugin<BsdfFactory> plastic_plugin() {
+  return {"plastic",
+          [](const SceneNode& node, BuildContext&) -> std::shared_ptr<const Bsdf> {
+            return build_plastic_bsdf(node);
+          },
+          "A smooth dielectric coating over a Lambertian base, as Mitsuba 3.",
+          {{"diffuse_reflectance", "spectrum, rgb, float, texture", "0.5", "base albedo ρ(λ), in [0, 1]"},
+           {"specular_reflectance", "spectrum, rgb, float, texture", "1", "factor on the coating's reflection, in [0, 1] (not physical, as Mitsuba)"},
+           {"int_ior", "float or string", "polypropylene (1.49)", "coating index; a number or a Mitsuba name (not dispersive)"},
+           {"ext_ior", "float or string", "air (1.000277)", "exterior index, same forms"},
+           {"nonlinear", "boolean", "false", "internal scattering with ρ: 1 − ρ R_int instead of 1 − R_int"}}};
 }
 
 }  // namespace spectra

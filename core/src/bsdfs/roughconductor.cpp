@@ -10,6 +10,7 @@
 #include "spectra/fresnel.h"
 #include "spectra/scene_error.h"
 #include "spectra/spectrum_property.h"
+#include "spectra/plugin_registry.h"
 
 namespace spectra {
 
@@ -159,6 +160,19 @@ std::unique_ptr<Bsdf> build_roughconductor_bsdf(const SceneNode& node, std::shar
   const MicrofacetDistribution distribution = microfacet_parameter(node);
   return make_roughconductor_bsdf(distribution, std::move(index.eta), std::move(index.k),
                                   reflectance_property(node, "specular_reflectance", 1.0f), std::move(coating));
+}
+
+Plugin<BsdfFactory> roughconductor_plugin() {
+  return {"roughconductor",
+          [](const SceneNode& node, BuildContext&) -> std::shared_ptr<const Bsdf> {
+            return build_roughconductor_bsdf(node);
+          },
+          "A rough metal: microfacet reflection (Walter et al. 2007) with the complex Fresnel term.",
+          [] {
+            std::vector<ParameterDoc> p = conductor_index_docs();
+            for (ParameterDoc& d : microfacet_parameter_docs(true)) p.push_back(d);
+            return p;
+          }()};
 }
 
 }  // namespace spectra

@@ -9,6 +9,7 @@
 #include "spectra/fresnel.h"
 #include "spectra/scene_error.h"
 #include "spectra/spectrum_property.h"
+#include "spectra/plugin_registry.h"
 
 namespace spectra {
 
@@ -340,6 +341,22 @@ std::unique_ptr<Bsdf> build_roughdielectric_bsdf(const SceneNode& node, std::sha
   return make_roughdielectric_bsdf(distribution, std::move(int_ior), std::move(ext_ior),
                                    reflectance_property(node, "specular_reflectance", 1.0f),
                                    reflectance_property(node, "specular_transmittance", 1.0f), std::move(coating));
+}
+
+Plugin<BsdfFactory> roughdielectric_plugin() {
+  return {"roughdielectric",
+          [](const SceneNode& node, BuildContext&) -> std::shared_ptr<const Bsdf> {
+            return build_roughdielectric_bsdf(node);
+          },
+          "A rough dielectric interface: microfacet reflection and refraction (Walter et al. 2007).",
+          [] {
+            std::vector<ParameterDoc> p = {{"int_ior", "float, string or spectrum", "bk7 (1.5046)", "interior index: " + ior_forms()},
+           {"ext_ior", "same", "air (1.000277)", "exterior index, same forms"},
+           {"specular_reflectance", "spectrum, rgb, float", "1", "factor on reflection, in [0, 1] (not physical, as Mitsuba)"},
+           {"specular_transmittance", "spectrum, rgb, float", "1", "factor on refraction, in [0, 1]"}};
+            for (ParameterDoc& d : microfacet_parameter_docs(true)) p.push_back(d);
+            return p;
+          }()};
 }
 
 }  // namespace spectra

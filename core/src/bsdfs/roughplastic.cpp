@@ -13,6 +13,7 @@
 #include "spectra/fresnel.h"
 #include "spectra/scene_error.h"
 #include "spectra/warp.h"
+#include "spectra/plugin_registry.h"
 
 namespace spectra {
 
@@ -247,6 +248,23 @@ std::unique_ptr<Bsdf> build_roughplastic_bsdf(const SceneNode& node) {
   }
   const MicrofacetDistribution distribution = microfacet_parameter(node);
   return make_roughplastic_bsdf(p.eta, distribution, p.diffuse_reflectance, p.specular_reflectance, p.nonlinear);
+}
+
+Plugin<BsdfFactory> roughplastic_plugin() {
+  return {"roughplastic",
+          [](const SceneNode& node, BuildContext&) -> std::shared_ptr<const Bsdf> {
+            return build_roughplastic_bsdf(node);
+          },
+          "A rough dielectric coating over a Lambertian base, as Mitsuba 3 (isotropic roughness only).",
+          [] {
+            std::vector<ParameterDoc> p = {{"diffuse_reflectance", "spectrum, rgb, float, texture", "0.5", "base albedo ρ(λ), in [0, 1]"},
+           {"specular_reflectance", "spectrum, rgb, float, texture", "1", "factor on the coating's reflection, in [0, 1] (not physical, as Mitsuba)"},
+           {"int_ior", "float or string", "polypropylene (1.49)", "coating index; a number or a Mitsuba name (not dispersive)"},
+           {"ext_ior", "float or string", "air (1.000277)", "exterior index, same forms"},
+           {"nonlinear", "boolean", "false", "internal scattering with ρ: 1 − ρ R_int instead of 1 − R_int"}};
+            for (ParameterDoc& d : microfacet_parameter_docs(false)) p.push_back(d);
+            return p;
+          }()};
 }
 
 }  // namespace spectra

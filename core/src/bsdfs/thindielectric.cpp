@@ -7,6 +7,7 @@
 #include "bsdfs/ior_parameter.h"
 #include "spectra/fresnel.h"
 #include "spectra/spectrum_property.h"
+#include "spectra/plugin_registry.h"
 
 namespace spectra {
 
@@ -115,6 +116,18 @@ std::unique_ptr<Bsdf> build_thindielectric_bsdf(const SceneNode& node) {
   return make_thindielectric_bsdf(std::move(int_ior), std::move(ext_ior),
                                   reflectance_property(node, "specular_reflectance", 1.0f),
                                   reflectance_property(node, "specular_transmittance", 1.0f));
+}
+
+Plugin<BsdfFactory> thindielectric_plugin() {
+  return {"thindielectric",
+          [](const SceneNode& node, BuildContext&) -> std::shared_ptr<const Bsdf> {
+            return build_thindielectric_bsdf(node);
+          },
+          "A thin slab (a window pane): the sum of its internal reflections, no refraction of the ray.",
+          {{"int_ior", "float, string or spectrum", "bk7 (1.5046)", "interior index: " + ior_forms()},
+           {"ext_ior", "same", "air (1.000277)", "exterior index, same forms"},
+           {"specular_reflectance", "spectrum, rgb, float", "1", "factor on reflection, in [0, 1] (not physical, as Mitsuba)"},
+           {"specular_transmittance", "spectrum, rgb, float", "1", "factor on transmission, in [0, 1]; a band-pass filter with a tabulated spectrum"}}};
 }
 
 }  // namespace spectra

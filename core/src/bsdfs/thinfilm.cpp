@@ -14,6 +14,7 @@
 #include "spectra/spectrum_property.h"
 #include "spectra/texture.h"
 #include "spectra/thin_film.h"
+#include "spectra/plugin_registry.h"
 
 namespace spectra {
 
@@ -194,6 +195,20 @@ std::unique_ptr<Bsdf> build_thinfilm_bsdf(const SceneNode& node) {
     fail(thickness_loc, e.what());
   }
   return build_coated_base(node, node.children_of("bsdf"), std::move(term), "thinfilm");
+}
+
+Plugin<BsdfFactory> thinfilm_plugin() {
+  return {"thinfilm",
+          [](const SceneNode& node, BuildContext&) -> std::shared_ptr<const Bsdf> {
+            return build_thinfilm_bsdf(node);
+          },
+          "A thin film (exact Airy sum) over a dielectric or conductor base, or free-standing (a soap bubble).",
+          {{"thickness", "float or texture", "required", "film thickness in nm, in [0, 20000]; a texture gives it per point"},
+           {"film_ior", "float, string", "1.33", "film index: " + ior_forms()},
+           {"film_k", "float or spectrum", "0", "film extinction coefficient k ≥ 0 (absorbing film)"},
+           {"ext_ior", "float, string", "1", "exterior index, same forms as film_ior"},
+           {"thin_walled", "boolean", "false", "free-standing film with ext_ior on both sides (no base)"},
+           {"(child)", "bsdf", "none", "the base: " + coated_base_plugins().supported()}}};
 }
 
 }  // namespace spectra

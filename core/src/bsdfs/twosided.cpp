@@ -1,4 +1,5 @@
 #include "spectra/bsdfs/twosided.h"
+#include "spectra/plugin_registry.h"
 
 namespace spectra {
 
@@ -50,6 +51,19 @@ std::unique_ptr<Bsdf> make_twosided_bsdf(std::shared_ptr<const Bsdf> front,
                                          std::shared_ptr<const Bsdf> back) {
   if (!back) back = front;
   return std::make_unique<TwosidedBsdf>(std::move(front), std::move(back));
+}
+
+Plugin<BsdfFactory> twosided_plugin() {
+  return {"twosided",
+          [](const SceneNode& node, BuildContext& context) -> std::shared_ptr<const Bsdf> {
+            const auto children = node.children_of("bsdf");
+            if (children.empty() || children.size() > 2) node.fail("", "needs one or two nested bsdfs");
+            auto front = context.bsdf(*children[0]);
+            auto back = children.size() == 2 ? context.bsdf(*children[1]) : front;
+            return make_twosided_bsdf(front, back);
+          },
+          "The nested BSDF on both sides (directions mirrored to the front); a second nested BSDF is the back side.",
+          {{"(child)", "bsdf", "required", "the front side, and the back if it is the only one"}, {"(child)", "bsdf", "none", "the back side"}}};
 }
 
 }  // namespace spectra

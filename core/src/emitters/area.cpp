@@ -1,6 +1,8 @@
 #include <cmath>
 
 #include "spectra/emitter.h"
+#include "spectra/plugin_registry.h"
+#include "spectra/spectrum_property.h"
 
 namespace spectra {
 
@@ -47,6 +49,16 @@ class AreaEmitter final : public Emitter {
 
 std::shared_ptr<Emitter> make_area_emitter(std::shared_ptr<Spectrum> radiance, const Shape* shape) {
   return std::make_shared<AreaEmitter>(std::move(radiance), shape);
+}
+
+Plugin<EmitterFactory> area_emitter_plugin() {
+  return {"area",
+          [](const SceneNode& node, const Shape* shape, BuildContext&) {
+            if (!shape) node.fail("", "an area emitter must be nested in a shape");
+            return make_area_emitter(illuminant_property(node, "radiance", 1.0f), shape);
+          },
+          "Uniform radiance from the front side of the shape it is nested in.",
+          {{"radiance", "spectrum or rgb", "1", "emitted radiance, W·m⁻²·sr⁻¹·nm⁻¹ (rgb: times D65)"}}};
 }
 
 }  // namespace spectra

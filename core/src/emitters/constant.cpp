@@ -2,6 +2,8 @@
 
 #include "spectra/emitter.h"
 #include "spectra/warp.h"
+#include "spectra/plugin_registry.h"
+#include "spectra/spectrum_property.h"
 
 namespace spectra {
 
@@ -40,6 +42,16 @@ class ConstantEmitter final : public Emitter {
 
 std::shared_ptr<Emitter> make_constant_emitter(std::shared_ptr<Spectrum> radiance) {
   return std::make_shared<ConstantEmitter>(std::move(radiance));
+}
+
+Plugin<EmitterFactory> constant_emitter_plugin() {
+  return {"constant",
+          [](const SceneNode& node, const Shape* shape, BuildContext&) {
+            if (shape) node.fail("", "a constant emitter cannot be attached to a shape");
+            return make_constant_emitter(illuminant_property(node, "radiance", 1.0f));
+          },
+          "Uniform radiance from every direction, sampled uniformly over the sphere.",
+          {{"radiance", "spectrum or rgb", "1", "emitted radiance, W·m⁻²·sr⁻¹·nm⁻¹ (rgb: times D65)"}}};
 }
 
 }  // namespace spectra

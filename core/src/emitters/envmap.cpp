@@ -33,6 +33,7 @@
 #include "spectra/scene_description.h"
 #include "spectra/texture.h"
 #include "spectra/textures/bitmap_file.h"
+#include "spectra/plugin_registry.h"
 
 namespace spectra {
 
@@ -239,6 +240,22 @@ std::shared_ptr<Emitter> build_envmap_emitter(const SceneNode& node, std::vector
     const Property* p = about_file ? file : node.find(what.rfind("scale", 0) == 0 ? "scale" : "to_world");
     throw SceneError(p ? p->loc : node.loc, about_file ? where(what) : node.describe() + ": " + what);
   }
+}
+
+Plugin<EmitterFactory> envmap_emitter_plugin() {
+  return {"envmap",
+          [](const SceneNode& node, const Shape* shape, BuildContext& context) {
+            if (shape) node.fail("", "an envmap emitter cannot be attached to a shape");
+            std::vector<std::string> warnings;
+            auto emitter = build_envmap_emitter(node, warnings);
+            for (const std::string& w : warnings) context.warn(w);
+            return emitter;
+          },
+          "An environment map in latitude–longitude layout (Mitsuba 3's conventions), importance sampled.",
+          {{"filename", "string", "required", "OpenEXR (or PNG) image, relative to the scene folder"},
+           {"scale", "float", "1", "factor on the radiance"},
+           {"to_world", "transform", "identity", "rotation of the map (its +y is the map's zenith, row 0)"},
+           {"mis_compensation", "boolean", "false", "Mitsuba's sampling option; true is not applied (a warning)"}}};
 }
 
 }  // namespace spectra

@@ -1,6 +1,8 @@
 #include <cmath>
 
 #include "spectra/emitter.h"
+#include "spectra/plugin_registry.h"
+#include "spectra/spectrum_property.h"
 
 namespace spectra {
 
@@ -42,6 +44,22 @@ class PointEmitter final : public Emitter {
 
 std::shared_ptr<Emitter> make_point_emitter(std::shared_ptr<Spectrum> intensity, Vec3 position) {
   return std::make_shared<PointEmitter>(std::move(intensity), position);
+}
+
+Plugin<EmitterFactory> point_emitter_plugin() {
+  return {"point",
+          [](const SceneNode& node, const Shape* shape, BuildContext&) {
+            if (shape) node.fail("", "a point emitter cannot be attached to a shape");
+            // Mitsuba takes `position`, or places the light at to_world's origin.
+            Vec3 position = node.get_transform("to_world").apply_point(Vec3(0, 0, 0));
+            if (node.has("position")) position = node.get_point("position", position);
+            if (!is_finite(position)) node.fail("", "position must be finite");
+            return make_point_emitter(illuminant_property(node, "intensity", 1.0f), position);
+          },
+          "An isotropic point light (Mitsuba 3's parameters).",
+          {{"intensity", "spectrum or rgb", "1", "radiant intensity, W·sr⁻¹·nm⁻¹ (rgb: times D65)"},
+           {"position", "point", "origin of to_world", "where the light is"},
+           {"to_world", "transform", "identity", "places the light at its origin when position is not given"}}};
 }
 
 }  // namespace spectra

@@ -2,6 +2,7 @@
 
 #include "integrators/light_sampling.h"
 #include "spectra/integrator.h"
+#include "spectra/plugin_registry.h"
 #include "spectra/sampler.h"
 
 namespace spectra {
@@ -92,6 +93,22 @@ std::unique_ptr<Integrator> make_direct_integrator(int emitter_samples, int bsdf
                                                    bool hide_emitters) {
   return std::make_unique<DirectIntegrator>(std::max(0, emitter_samples), std::max(0, bsdf_samples),
                                             hide_emitters);
+}
+
+Plugin<IntegratorFactory> direct_integrator_plugin() {
+  return {"direct",
+          [](const SceneNode& node) {
+            const bool hide = node.get_bool("hide_emitters", false);
+            const int64_t shading = node.get_int("shading_samples", 1);
+            const int64_t es = node.get_int("emitter_samples", shading), bs = node.get_int("bsdf_samples", shading);
+            if (es < 0 || bs < 0 || es > 1024 || bs > 1024) node.fail("", "sample counts must lie in [0, 1024]");
+            return make_direct_integrator(int(es), int(bs), hide);
+          },
+          "Direct illumination only, by MIS of emitter and BSDF sampling.",
+          {{"shading_samples", "integer", "1", "default of both counts below, in [0, 1024]"},
+           {"emitter_samples", "integer", "shading_samples", "light samples per shading point, in [0, 1024]"},
+           {"bsdf_samples", "integer", "shading_samples", "BSDF samples per shading point, in [0, 1024]"},
+           {"hide_emitters", "boolean", "false", "emitters seen directly appear black"}}};
 }
 
 }  // namespace spectra

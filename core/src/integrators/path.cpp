@@ -1,8 +1,11 @@
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <string>
 
 #include "integrators/light_sampling.h"
 #include "spectra/integrator.h"
+#include "spectra/plugin_registry.h"
 #include "spectra/sampler.h"
 #include "spectra/spectrum.h"
 
@@ -259,6 +262,28 @@ class PathIntegrator final : public Integrator {
 
 std::unique_ptr<Integrator> make_path_integrator(int max_depth, int rr_depth, bool hide_emitters) {
   return std::make_unique<PathIntegrator>(max_depth, rr_depth, hide_emitters);
+}
+
+Plugin<IntegratorFactory> path_integrator_plugin() {
+  return {"path",
+          [](const SceneNode& node) {
+            const bool hide = node.get_bool("hide_emitters", false);
+            const int64_t max_depth = node.get_int("max_depth", -1);
+            const int64_t rr_depth = node.get_int("rr_depth", 5);
+            // The integrator counts in int; a larger value is refused rather than silently changed.
+            constexpr int64_t kMaxDepth = std::numeric_limits<int>::max();
+            if (max_depth < -1 || max_depth == 0 || max_depth > kMaxDepth)
+              node.fail("max_depth", "must be -1 (unlimited) or lie in [1, " + std::to_string(kMaxDepth) + "], got " +
+                                         std::to_string(max_depth));
+            if (rr_depth < 1 || rr_depth > kMaxDepth)
+              node.fail("rr_depth",
+                        "must lie in [1, " + std::to_string(kMaxDepth) + "], got " + std::to_string(rr_depth));
+            return make_path_integrator(int(max_depth), int(rr_depth), hide);
+          },
+          "Unidirectional path tracing with next-event estimation and MIS (power heuristic), Mitsuba 3's semantics.",
+          {{"max_depth", "integer", "-1", "longest path in segments, the camera ray included; -1: no limit"},
+           {"rr_depth", "integer", "5", "depth from which Russian roulette may end paths"},
+           {"hide_emitters", "boolean", "false", "emitters seen directly by the camera appear black"}}};
 }
 
 }  // namespace spectra

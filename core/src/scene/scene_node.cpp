@@ -175,6 +175,14 @@ void check_used(const SceneNode& node, std::set<const SceneNode*>& visited) {
 
 }  // namespace
 
+void SceneNode::fail(const std::string& parameter, const std::string& message) const {
+  if (parameter.empty()) throw SceneError(loc, describe() + ": " + message);
+  SourceLocation where = loc;
+  if (const Property* p = find(parameter)) where = p->loc;
+  else if (auto child = child_named(parameter)) where = child->loc;
+  throw SceneError(where, describe() + ": parameter '" + parameter + "': " + message);
+}
+
 void SceneNode::check_all_used() const {
   std::set<const SceneNode*> visited;
   check_used(*this, visited);

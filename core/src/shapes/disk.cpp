@@ -2,6 +2,7 @@
 
 #include "spectra/shapes/primitives.h"
 #include "spectra/warp.h"
+#include "spectra/plugin_registry.h"
 
 namespace spectra {
 
@@ -72,6 +73,17 @@ class DiskShape final : public Shape {
 
 std::unique_ptr<Shape> make_disk_shape(const Transform& to_world, bool flip_normals) {
   return std::make_unique<DiskShape>(to_world, flip_normals);
+}
+
+Plugin<ShapeFactory> disk_shape_plugin() {
+  return {"disk",
+          [](const SceneNode& node) -> std::shared_ptr<Shape> {
+            const bool flip = node.get_bool("flip_normals", false);
+            return make_disk_shape(node.get_transform("to_world"), flip);
+          },
+          "The exact unit disk in the z = 0 plane, normal +z, placed by to_world.",
+          {{"to_world", "transform", "identity", "object to world"},
+           {"flip_normals", "boolean", "false", "turn the normal around"}}};
 }
 
 }  // namespace spectra

@@ -5,6 +5,9 @@
 
 #include "spectra/shape.h"
 #include "spectra/warp.h"
+#include "spectra/plugin_registry.h"
+#include "spectra/mesh.h"
+#include "spectra/shapes/primitives.h"
 
 namespace spectra {
 
@@ -153,6 +156,52 @@ std::unique_ptr<Shape> make_mesh_shape(TriangleMesh world_mesh, bool flip_normal
   if (world_mesh.indices.empty()) throw std::invalid_argument(description + ": mesh has no triangles");
   return std::make_unique<MeshShape>(std::move(world_mesh), flip_normals, face_normals,
                                      std::move(description));
+}
+
+namespace {
+
+// obj, ply and serialized: a triangle mesh read from a file.
+std::shared_ptr<Shape> build_mesh_file_shape(const SceneNode& node) {
+  const bool flip = node.get_bool("flip_normals", false);
+  const Transform to_world = node.get_transform("to_world");
+  const std::string path = node.get_path("filename");
+  const bool face_normals = node.get_bool("face_normals", false);
+  const bool flip_uv = node.get_bool("flip_tex_coords", true);
+  const int shape_index = int(node.get_int("shape_index", 0));
+  TriangleMesh m = node.type == "obj"   ? load_obj(path, node.limits)
+                   : node.type == "ply" ? load_ply(path, node.limits)
+                                        : load_serialized(path, shape_index, node.limits);
+  if (node.type == "obj" && !flip_uv)
+    for (Vec2& uv : m.uvs) uv.y = 1.0f - uv.y;
+  // As Mitsuba 3: a mesh without normals is smooth-shaded unless it asks for flat faces.
+  if (m.normals.empty() && !face_normals && !m.face_normals) compute_vertex_normals(m);
+  return make_mesh_shape(transform_mesh(std::move(m), to_world), flip, face_normals, node.describe());
+}
+
+std::vector<ParameterDoc> mesh_file_parameters(bool obj, bool serialized) {
+  std::vector<ParameterDoc> p = {
+      {"filename", "string", "required", "the mesh file, relative to the scene folder"},
+      {"to_world", "transform", "identity", "object to world"},
+      {"face_normals", "boolean", "false", "flat shading; otherwise the file's normals, or smooth ones computed"},
+      {"flip_normals", "boolean", "false", "turn the normals around"}};
+  if (obj) p.push_back({"flip_tex_coords", "boolean", "true", "v → 1 − v, as Mitsuba 3"});
+  if (serialized) p.push_back({"shape_index", "integer", "0", "which mesh of the file"});
+  return p;
+}
+
+}  // namespace
+
+Plugin<ShapeFactory> obj_shape_plugin() {
+  return {"obj", build_mesh_file_shape, "A Wavefront OBJ triangle mesh.", mesh_file_parameters(true, false)};
+}
+
+Plugin<ShapeFactory> ply_shape_plugin() {
+  return {"ply", build_mesh_file_shape, "A PLY triangle mesh (ASCII or binary).", mesh_file_parameters(false, false)};
+}
+
+Plugin<ShapeFactory> serialized_shape_plugin() {
+  return {"serialized", build_mesh_file_shape, "A mesh of Mitsuba's zlib-compressed serialized format.",
+          mesh_file_parameters(false, true)};
 }
 
 }  // namespace spectra

@@ -1,6 +1,7 @@
 #include <utility>
 
 #include "spectra/shapes/primitives.h"
+#include "spectra/plugin_registry.h"
 
 namespace spectra {
 
@@ -47,6 +48,18 @@ TriangleMesh transform_mesh(TriangleMesh mesh, const Transform& to_world) {
   if (to_world.determinant3() < 0)
     for (size_t i = 0; i + 2 < mesh.indices.size(); i += 3) std::swap(mesh.indices[i + 1], mesh.indices[i + 2]);
   return mesh;
+}
+
+Plugin<ShapeFactory> cube_shape_plugin() {
+  return {"cube",
+          [](const SceneNode& node) -> std::shared_ptr<Shape> {
+            const bool flip = node.get_bool("flip_normals", false);
+            return make_mesh_shape(transform_mesh(make_cube_mesh(), node.get_transform("to_world")), flip, false,
+                                   node.describe());
+          },
+          "The cube [-1, 1]³, normals pointing out, placed by to_world.",
+          {{"to_world", "transform", "identity", "object to world"},
+           {"flip_normals", "boolean", "false", "turn the normals around"}}};
 }
 
 }  // namespace spectra

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "spectra/shapes/primitives.h"
+#include "spectra/plugin_registry.h"
 
 namespace spectra {
 
@@ -144,6 +145,17 @@ class RectangleShape final : public Shape {
 std::unique_ptr<Shape> make_rectangle_shape(const Transform& to_world, bool flip_normals,
                                             std::string description) {
   return std::make_unique<RectangleShape>(to_world, flip_normals, std::move(description));
+}
+
+Plugin<ShapeFactory> rectangle_shape_plugin() {
+  return {"rectangle",
+          [](const SceneNode& node) -> std::shared_ptr<Shape> {
+            const bool flip = node.get_bool("flip_normals", false);
+            return make_rectangle_shape(node.get_transform("to_world"), flip, node.describe());
+          },
+          "The square [-1, 1]² in the z = 0 plane, normal +z, placed by to_world.",
+          {{"to_world", "transform", "identity", "object to world"},
+           {"flip_normals", "boolean", "false", "turn the normal (and the emitting side) around"}}};
 }
 
 }  // namespace spectra

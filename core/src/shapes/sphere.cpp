@@ -2,6 +2,7 @@
 
 #include "spectra/shapes/primitives.h"
 #include "spectra/warp.h"
+#include "spectra/plugin_registry.h"
 
 namespace spectra {
 
@@ -126,6 +127,30 @@ class SphereShape final : public Shape {
 
 std::unique_ptr<Shape> make_sphere_shape(Vec3 center, float radius, bool flip_normals) {
   return std::make_unique<SphereShape>(center, radius, flip_normals);
+}
+
+Plugin<ShapeFactory> sphere_shape_plugin() {
+  return {"sphere",
+          [](const SceneNode& node) -> std::shared_ptr<Shape> {
+            const bool flip = node.get_bool("flip_normals", false);
+            const Transform to_world = node.get_transform("to_world");
+            const Vec3 center = node.get_point("center", Vec3(0, 0, 0));
+            const double radius = node.get_float("radius", 1.0);
+            if (!(radius > 0)) node.fail("", "radius must be positive, got " + std::to_string(radius));
+            // Mitsuba applies to_world to the unit sphere about `center`: it must be a similarity.
+            const Vec3 c = to_world.apply_point(center);
+            const Vec3 ax = to_world.apply_vector(Vec3(1, 0, 0)), ay = to_world.apply_vector(Vec3(0, 1, 0)),
+                       az = to_world.apply_vector(Vec3(0, 0, 1));
+            const float sx = norm(ax), sy = norm(ay), sz = norm(az);
+            if (std::fabs(sx - sy) > 1e-4f * sx || std::fabs(sx - sz) > 1e-4f * sx)
+              node.fail("", "to_world of a sphere must scale uniformly (an ellipsoid is not a sphere)");
+            return make_sphere_shape(c, float(radius) * sx, flip);
+          },
+          "An exact (analytic) sphere.",
+          {{"center", "point", "0, 0, 0", "centre in object space"},
+           {"radius", "float", "1", "radius in scene units, > 0"},
+           {"to_world", "transform", "identity", "object to world; must scale uniformly"},
+           {"flip_normals", "boolean", "false", "normals point in"}}};
 }
 
 }  // namespace spectra

@@ -6,6 +6,8 @@
 #include <stdexcept>
 
 #include "spectra/rgb_to_spectrum.h"
+#include "spectra/plugin_registry.h"
+#include "spectra/textures/bitmap_file.h"
 
 namespace spectra {
 
@@ -215,6 +217,50 @@ std::shared_ptr<const Texture> make_float_bitmap(const BitmapData& d, const Bitm
     values[i] = v;
   }
   return std::make_shared<ScalarBitmap>(std::move(values), d.width, d.height, o, d.channels == 1 ? "grey" : "luminance");
+}
+
+namespace {
+
+std::shared_ptr<const Texture> build_bitmap(const SceneNode& node, TextureRole role) {
+  BitmapOptions o;
+  const std::string filter = node.get_string("filter_type", "bilinear");
+  if (filter == "bilinear") o.filter = BitmapFilter::Bilinear;
+  else if (filter == "nearest") o.filter = BitmapFilter::Nearest;
+  else node.fail("filter_type", "'" + filter + "' is not one of bilinear, nearest");
+  const std::string wrap = node.get_string("wrap_mode", "repeat");
+  if (wrap == "repeat") o.wrap = BitmapWrap::Repeat;
+  else if (wrap == "mirror") o.wrap = BitmapWrap::Mirror;
+  else if (wrap == "clamp") o.wrap = BitmapWrap::Clamp;
+  else node.fail("wrap_mode", "'" + wrap + "' is not one of repeat, mirror, clamp");
+  o.raw = node.get_bool("raw", false);
+  o.to_uv = UvTransform::from_transform(node.get_transform("to_uv"));
+  // Mitsuba's storage precision and CUDA texture options change nothing on our CPU backend.
+  const std::string format = node.get_string("format", "auto");
+  if (format != "auto" && format != "variant" && format != "fp16")
+    node.fail("format", "'" + format + "' is not one of auto, variant, fp16");
+  node.get_bool("accel", true);
+  const std::string path = node.get_path("filename");
+  o.name = node.find("filename")->text;
+  // The file's problems, and the texels it holds, are the filename's.
+  return node.with_parameter("filename", [&]() -> std::shared_ptr<const Texture> {
+    const BitmapData data = load_bitmap_file(path, node.limits);
+    return role == TextureRole::Reflectance ? make_reflectance_bitmap(data, o) : make_float_bitmap(data, o);
+  });
+}
+
+}  // namespace
+
+Plugin<TextureFactory> bitmap_texture_plugin() {
+  return {"bitmap",
+          build_bitmap,
+          "An image (PNG, JPEG or OpenEXR) looked up by (u, v); sRGB-decoded and upsampled unless raw.",
+          {{"filename", "string", "required", "PNG, JPEG or OpenEXR file, relative to the scene folder"},
+           {"filter_type", "string", "bilinear", "bilinear or nearest"},
+           {"wrap_mode", "string", "repeat", "repeat, mirror or clamp"},
+           {"raw", "boolean", "false", "take the stored values as they are (no sRGB decoding, no spectral upsampling)"},
+           {"to_uv", "transform", "none", "map of (u, v) before the lookup (z row/col dropped)"},
+           {"format", "string", "auto", "Mitsuba's storage precision (auto, variant, fp16); no effect here"},
+           {"accel", "boolean", "true", "Mitsuba's GPU texture option; no effect here"}}};
 }
 
 }  // namespace spectra

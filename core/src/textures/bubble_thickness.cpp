@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "hash.h"
+#include "spectra/plugin_registry.h"
 
 namespace spectra {
 
@@ -157,6 +158,35 @@ std::shared_ptr<const Texture> make_bubble_thickness_texture(const BubbleThickne
   require(is_finite(p.center), "center", "finite", p.center.x);
   require(norm(p.up) > 0 && is_finite(p.up), "up", "a finite non-zero vector", norm(p.up));
   return std::make_shared<BubbleThicknessTexture>(p);
+}
+
+Plugin<TextureFactory> bubble_thickness_texture_plugin() {
+  return {"bubble_thickness",
+          [](const SceneNode& node, TextureRole) -> std::shared_ptr<const Texture> {
+            BubbleThicknessParams p;
+            p.top_nm = float(node.get_float("top_nm", p.top_nm));
+            p.min_nm = float(node.get_float("min_nm", p.min_nm));
+            p.max_nm = float(node.get_float("max_nm", p.max_nm));
+            p.swirl_nm = float(node.get_float("swirl_nm", p.swirl_nm));
+            p.swirl_scale = float(node.get_float("swirl_scale", p.swirl_scale));
+            p.swirl_warp = float(node.get_float("swirl_warp", p.swirl_warp));
+            const int64_t seed = node.get_int("seed", 0);
+            if (seed < 0) node.fail("seed", "must be >= 0");
+            p.seed = uint64_t(seed);
+            p.center = node.get_point("center", p.center);
+            p.up = node.get_point("up", p.up);
+            return make_bubble_thickness_texture(p);
+          },
+          "The thickness in nm of a draining soap film on a sphere, with swirls (a float texture).",
+          {{"top_nm", "float", "250", "drainage thickness at the top (θ = 0), nm, > 0"},
+           {"min_nm", "float", "10", "lower clamp, nm, ≥ 0"},
+           {"max_nm", "float", "1500", "upper clamp (the pool at the bottom), nm, ≤ 20000, > min_nm"},
+           {"swirl_nm", "float", "120", "swirl amplitude, nm, ≥ 0 (0: drainage only)"},
+           {"swirl_scale", "float", "2.5", "swirl frequency on the unit sphere, > 0"},
+           {"swirl_warp", "float", "1.5", "domain-warp strength (how curled the swirls are), ≥ 0"},
+           {"seed", "integer", "0", "picks another, equally deterministic, swirl pattern"},
+           {"center", "point", "0, 0, 0", "the bubble's centre, world space"},
+           {"up", "vector", "0, 1, 0", "the direction against gravity"}}};
 }
 
 }  // namespace spectra

@@ -1,6 +1,8 @@
 #include "spectra/textures/checkerboard.h"
 
 #include <cmath>
+#include "spectra/plugin_registry.h"
+#include "spectra/spectrum_property.h"
 
 namespace spectra {
 
@@ -40,6 +42,23 @@ std::shared_ptr<const Texture> make_checkerboard_texture(std::shared_ptr<const T
                                                          std::shared_ptr<const Texture> color1,
                                                          UvTransform to_uv) {
   return std::make_shared<CheckerboardTexture>(std::move(color0), std::move(color1), to_uv);
+}
+
+Plugin<TextureFactory> checkerboard_texture_plugin() {
+  return {"checkerboard",
+          [](const SceneNode& node, TextureRole role) {
+            auto color = [&](const char* name, float def) {
+              return role == TextureRole::Reflectance ? reflectance_texture(node, name, def)
+                                                      : float_texture(node, name, def);
+            };
+            auto color0 = color("color0", 0.4f), color1 = color("color1", 0.2f);
+            return make_checkerboard_texture(std::move(color0), std::move(color1),
+                                             UvTransform::from_transform(node.get_transform("to_uv")));
+          },
+          "Two values in alternating squares of the (u, v) unit square split in 2 × 2.",
+          {{"color0", "spectrum, rgb, float, texture", "0.4", "value on the squares of (0, 0)"},
+           {"color1", "spectrum, rgb, float, texture", "0.2", "value on the other squares"},
+           {"to_uv", "transform", "none", "map of (u, v); z row/col dropped"}}};
 }
 
 }  // namespace spectra

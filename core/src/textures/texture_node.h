@@ -3,12 +3,11 @@
 // public entry points are reflectance_texture and float_texture (spectrum_property.h).
 #include <memory>
 
+#include "spectra/plugin_registry.h"
 #include "spectra/scene_description.h"
 #include "spectra/texture.h"
 
 namespace spectra {
-
-enum class TextureRole { Reflectance, Float };
 
 // SceneError naming the node and parameter for an unknown plugin or bad parameters.
 std::shared_ptr<const Texture> build_texture_node(const SceneNode& texture, TextureRole role);
