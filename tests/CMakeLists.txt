@@ -1,4 +1,6 @@
-# One GoogleTest binary per suite file (tests/core/foo_test.cpp mirrors core/src/foo.cpp).
+# One GoogleTest binary per suite file. A suite is named after the source file it tests
+# (scene_builder_test.cpp for core/src/scene_builder.cpp) or, when it checks a property across
+# files, after that property (bsdf_reciprocity_test, showcase_golden_test).
 set(SPECTRA_SLOW_TESTS cbox_regression_test showcase_scenes_test showcase_golden_test peer_image_test flat_film_render_test)
 file(GLOB SPECTRA_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.cpp)
 foreach(_src ${SPECTRA_CORE_TESTS})

@@ -13,15 +13,10 @@ namespace {
 
 using Role = SpectrumRole;
 
-std::shared_ptr<Spectrum> from_values(const SceneNode& node, const SourceLocation& loc,
-                                      const std::string& name, const std::vector<double>& l,
+std::shared_ptr<Spectrum> from_values(const SceneNode& node, const std::string& name, const std::vector<double>& l,
                                       const std::vector<double>& v) {
   std::vector<float> lf(l.begin(), l.end()), vf(v.begin(), v.end());
-  try {
-    return make_tabulated_spectrum(std::move(lf), std::move(vf));
-  } catch (const std::invalid_argument& e) {
-    throw SceneError(loc, node.describe() + ": parameter '" + name + "': " + e.what());
-  }
+  return node.with_parameter(name, [&] { return make_tabulated_spectrum(std::move(lf), std::move(vf)); });
 }
 
 // A comma-separated list of finite numbers in a string parameter (Mitsuba's `irregular` and
@@ -71,7 +66,7 @@ std::shared_ptr<Spectrum> read(const SceneNode& node, const std::string& name, f
         break;
       case PropertyType::Spectrum:
         result = p->wavelengths_nm.empty() ? make_uniform_spectrum(float(p->values.empty() ? 0.0 : p->values[0]))
-                                           : from_values(node, p->loc, name, p->wavelengths_nm, p->values);
+                                           : from_values(node, name, p->wavelengths_nm, p->values);
         break;
       default:
         throw SceneError(p->loc, node.describe() + ": parameter '" + name + "' must be a spectrum, rgb or float, not " +
@@ -231,7 +226,7 @@ Plugin<SpectrumFactory> irregular_spectrum_plugin() {
             // Mitsuba: comma-separated strings `wavelengths` and `values`.
             const auto l = number_list(s, "wavelengths"), v = number_list(s, "values");
             if (l.size() != v.size()) s.fail("", "'wavelengths' and 'values' differ in length");
-            return from_values(s, s.loc, "values", l, v);
+            return from_values(s, "values", l, v);
           },
           "Values at given wavelengths, linear in between and 0 outside.",
           {{"wavelengths", "string", "required", "comma-separated wavelengths in nm, increasing"},
@@ -246,7 +241,7 @@ Plugin<SpectrumFactory> regular_spectrum_plugin() {
             if (v.size() < 2 || !(hi > lo)) s.fail("", "needs 2+ values over a positive range");
             std::vector<double> l(v.size());
             for (size_t i = 0; i < v.size(); ++i) l[i] = lo + (hi - lo) * double(i) / double(v.size() - 1);
-            return from_values(s, s.loc, "values", l, v);
+            return from_values(s, "values", l, v);
           },
           "Values at equally spaced wavelengths, linear in between and 0 outside.",
           {{"wavelength_min", "float", "360", "first wavelength, nm"},

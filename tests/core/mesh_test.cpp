@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "spectra/mesh.h"
+#include "shared_data.h"
 
 namespace spectra {
 namespace {
@@ -794,7 +795,7 @@ TEST_F(MeshTest, SerializedCorruptionIsAnError) {
 
 TEST(MeshThirdParty, LoadsEveryMeshOfTheCompatibilityScenes) {
   const fs::path root = fs::path(SPECTRA_SHARED_DIR) / "thirdparty-scenes";
-  if (!fs::is_directory(root)) GTEST_SKIP() << root << " is absent";
+  if (test::shared_data_missing(root)) GTEST_SKIP() << "no " << root << " (the project's ../shared)";
   size_t files = 0, triangles = 0;
   for (const auto& entry : fs::recursive_directory_iterator(root)) {
     if (!entry.is_regular_file()) continue;
@@ -835,7 +836,7 @@ TEST(MeshThirdParty, LoadsEveryMeshOfTheCompatibilityScenes) {
 // Counts read off the files themselves (header lines, `f` lines), not from our loaders.
 TEST(MeshThirdParty, KnownCounts) {
   const fs::path root = fs::path(SPECTRA_SHARED_DIR) / "thirdparty-scenes";
-  if (!fs::is_directory(root)) GTEST_SKIP() << root << " is absent";
+  if (test::shared_data_missing(root)) GTEST_SKIP() << "no " << root << " (the project's ../shared)";
   // teapot.ply: "element vertex 1177", "element face 2256", every face a triangle.
   const TriangleMesh teapot = load_ply((root / "mi_hello/common/meshes/teapot.ply").string());
   EXPECT_EQ(teapot.positions.size(), 1177u);

@@ -28,6 +28,8 @@
 #include "spectra/ior.h"
 #include "spectra/microfacet.h"
 #include "spectra/spectrum_property.h"
+#include "shared_data.h"
+#include "bsdfs/rough_coating.h"
 
 namespace spectra {
 namespace {
@@ -687,7 +689,7 @@ TEST(RoughPlasticBuilder, ThirdPartyStaircaseBuilds) {
   // bb_staircase2 (Mitsuba 0.5 syntax, upgraded in memory) has two GGX roughplastic materials
   // with JPEG textures; it stopped at the unknown plugin before roughplastic existed.
   const std::string path = SPECTRA_SHARED_DIR "/thirdparty-scenes/bb_staircase2/staircase2/scene.xml";
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << "no " << path;
+  if (test::shared_data_missing(path)) GTEST_SKIP() << "no " << path << " (the project's ../shared)";
   std::string error = "(no error)";
   try {
     build_scene(load_scene_description(path));

@@ -2,6 +2,10 @@
 // SceneError that names the file:line, the parameter and the reason.
 #include <gtest/gtest.h>
 
+#include <string>
+#include <utility>
+#include <vector>
+
 #include "spectra/integrator.h"
 #include "spectra/scene_builder.h"
 #include "spectra/scene_description.h"
@@ -118,6 +122,61 @@ namespace spectra {
 namespace {
 
 // `regular` and `irregular` spectra parse their lists alike: every item must be a number.
+// A film whose Mitsuba output options ask for something else than spectra writes (a float32
+// OpenEXR) is refused at the option's line; options that match it load. Options that cannot
+// change the image are accepted with a warning.
+std::string film_with(const std::string& option) {
+  return "<scene version=\"3.0.0\">\n<sensor type=\"perspective\"><film type=\"hdrfilm\">\n" + option +
+         "\n<integer name=\"width\" value=\"4\"/><integer name=\"height\" value=\"4\"/></film></sensor>\n</scene>";
+}
+
+std::vector<std::string> warnings_of(const std::string& xml) {
+  return build_scene(parse_scene_description(xml, "bad.xml"))->warnings;
+}
+
+TEST(SceneBuilder, FilmOutputOptionsOtherThanFloat32ExrAreRefused) {
+  for (const auto& [option, parameter] : std::vector<std::pair<std::string, std::string>>{
+           {R"(<string name="file_format" value="png"/>)", "file_format"},
+           {R"(<string name="file_format" value="rgbe"/>)", "file_format"},
+           {R"(<string name="component_format" value="float16"/>)", "component_format"},
+           {R"(<string name="component_format" value="uint32"/>)", "component_format"},
+           {R"(<boolean name="banner" value="true"/>)", "banner"},
+           {R"(<string name="pixel_format" value="luminance"/>)", "pixel_format"}}) {
+    const std::string e = build_error(film_with(option));
+    EXPECT_NE(e.find("bad.xml:3: film 'hdrfilm': parameter '" + parameter + "'"), std::string::npos) << option << ": " << e;
+  }
+  for (const char* option : {R"(<string name="file_format" value="openexr"/>)", R"(<string name="file_format" value="exr"/>)",
+                             R"(<string name="component_format" value="float32"/>)", R"(<boolean name="banner" value="false"/>)"})
+    EXPECT_EQ(build_error(film_with(option)), "(no error)") << option;
+  const auto rgba = warnings_of(film_with(R"(<string name="pixel_format" value="rgba"/>)"));
+  ASSERT_EQ(rgba.size(), 1u);
+  EXPECT_NE(rgba[0].find("bad.xml:3"), std::string::npos) << rgba[0];
+  EXPECT_NE(rgba[0].find("no alpha"), std::string::npos) << rgba[0];
+}
+
+std::string sampler_with(const std::string& type, const std::string& option) {
+  return "<scene version=\"3.0.0\">\n<sensor type=\"perspective\"><sampler type=\"" + type + "\">\n" + option +
+         "\n</sampler><film type=\"hdrfilm\"><integer name=\"width\" value=\"4\"/><integer name=\"height\" "
+         "value=\"4\"/></film></sensor>\n</scene>";
+}
+
+TEST(SceneBuilder, SamplerJitterFalseIsRefusedAndDimensionWarns) {
+  for (const char* type : {"stratified", "multijitter", "orthogonal", "ldsampler", "sobol"}) {
+    SCOPED_TRACE(type);
+    const std::string e = build_error(sampler_with(type, R"(<boolean name="jitter" value="false"/>)"));
+    EXPECT_NE(e.find("bad.xml:3:"), std::string::npos) << e;
+    EXPECT_NE(e.find("parameter 'jitter'"), std::string::npos) << e;
+    EXPECT_EQ(build_error(sampler_with(type, R"(<boolean name="jitter" value="true"/>)")), "(no error)");
+    const auto w = warnings_of(sampler_with(type, R"(<integer name="dimension" value="8"/>)"));
+    ASSERT_EQ(w.size(), 1u);
+    EXPECT_NE(w[0].find("bad.xml:3"), std::string::npos) << w[0];
+    EXPECT_NE(w[0].find("'dimension' is ignored"), std::string::npos) << w[0];
+  }
+  // The independent sampler has neither option: both are unused parameters.
+  EXPECT_NE(build_error(sampler_with("independent", R"(<boolean name="jitter" value="true"/>)")).find("unused parameter 'jitter'"),
+            std::string::npos);
+}
+
 TEST(SceneBuilder, SpectrumListsRejectNonNumbers) {
   for (const std::string spectrum :
        {R"(<spectrum type="regular" name="reflectance"><string name="values" value="0.2, abc, 0.4"/></spectrum>)",

@@ -15,6 +15,7 @@
 #include <string>
 
 #include "error_of.h"
+#include "shared_data.h"
 
 namespace spectra {
 namespace {
@@ -374,7 +375,7 @@ TEST(SceneDescription, PathsInsideAResourceFolder) {
   // mitsuba-data's hello.xml layout: <path value="../common"/> from scenes/ adds a sibling
   // folder, and the mesh is found there when the allowed folder (the sandbox) contains it.
   const std::string dir = SPECTRA_SHARED_DIR "/thirdparty-scenes/mi_hello";
-  if (!std::filesystem::exists(dir)) GTEST_SKIP() << "no " << dir;
+  if (test::shared_data_missing(dir)) GTEST_SKIP() << "no " << dir << " (the project's ../shared)";
   const std::string teapot =
       std::filesystem::path(dir + "/common/meshes/teapot.ply").lexically_normal().string();
   const auto d = load_scene_description(dir + "/scenes/hello.xml", {}, dir);
@@ -635,7 +636,7 @@ TEST(SceneDescriptionErrors, WrongPropertyTypeThroughAccessors) {
 
 TEST(SceneDescriptionThirdParty, AllNineScenesParse) {
   const std::string root = SPECTRA_SHARED_DIR "/thirdparty-scenes";
-  if (!std::filesystem::exists(root)) GTEST_SKIP() << "no " << root;
+  if (test::shared_data_missing(root)) GTEST_SKIP() << "no " << root << " (the project's ../shared)";
   struct Scene {
     const char* file;
     bool needs_integrator;
@@ -685,7 +686,7 @@ TEST(SceneDescriptionThirdParty, AllNineScenesParse) {
 TEST(SceneDescriptionThirdParty, LegacyStaircaseNamesAreSnakeCase) {
   const std::string path =
       SPECTRA_SHARED_DIR "/thirdparty-scenes/bb_staircase2/staircase2/scene.xml";
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << "no " << path;
+  if (test::shared_data_missing(path)) GTEST_SKIP() << "no " << path << " (the project's ../shared)";
   const auto d = load_scene_description(path);
   EXPECT_EQ(d.root->children_of("integrator").at(0)->get_int("max_depth", 0), 65);
   const auto sensor = d.root->children_of("sensor").at(0);

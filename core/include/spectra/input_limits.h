@@ -28,7 +28,7 @@ struct InputLimits {
   // decoding: 2^25 is 8192 × 4096; 8192² from a 196 KB PNG took 1.8 GB.
   int64_t max_image_texels = int64_t(1) << 25;
   // `element` and `property` lines of one PLY header (real files have two to four elements and
-  // a dozen properties); 100,000 empty elements took 11 s before this bound.
+  // a dozen properties); without this bound a header of 100,000 empty elements took seconds.
   uint32_t max_ply_elements = 256;
   uint32_t max_ply_properties = 4096;
   // Bytes the scene's loaded data may take together: every mesh's arrays, every image's texels

@@ -113,26 +113,10 @@ PolarizedAmplitudes<long double> multilayer_amplitudes(long double cos_theta_i,
 // in thick stacks seen at grazing angles and the √ε of a critical angle (multilayer_lanes_test).
 // Layers are listed from the ambient side; count may be 0 (the bare interface).
 //
-// Precision and cost (bench/optics_precision_bench.cpp, Release, thread CPU time on the shared
-// 2-core EPYC; error = max over R_s, R_p, T_s, T_p against multilayer<long double>, 3780 cases
-// per count: a TiO2/SiO2 mirror with one variable layer, lossless or absorbing, over glass, air
-// and gold, 21 angles incl. 89.9°, 90° and a critical angle, 5 wavelengths, 2 ambients):
-//
-//   |                  | 5 layers (p99 / max) | 14 layers (p99 / max) |
-//   |------------------|----------------------|-----------------------|
-//   | float            | 1.5e-6 / 1.3e-5      | 5.8e-6 / 8.0e-5       |
-//   | double           | 3.0e-15 / 2.8e-14    | 8.8e-15 / 7.6e-14     |
-//   | multilayer_lanes | 4.0e-15 / 1.1e-14    | 7.1e-15 / 8.6e-14     |
-//
-//   | cost, ns per call, 4 wavelengths (one stack each) | 4 × float | multilayer_lanes |
-//   |---------------------------------------------------|-----------|------------------|
-//   | 5 layers over glass                               |   3671    |       251        |
-//   | 14 layers over glass                              |   8995    |       572        |
-//   | 14 layers, the TiO2 ones absorbing (k = 0.02)     |   9433    |      1183        |
-//
-// (one wavelength of TransferMatrixStack<double> costs ~500 ns for 5 layers: 2057 ns for
-// prepare + 4 wavelengths.) The multilayer BSDF uses it for all four hero wavelengths
-// (core/src/bsdfs/multilayer.cpp).
+// Its precision and cost against multilayer<long double>, float and TransferMatrixStack<double>
+// are measured by bench/optics_precision_bench.cpp (figures in bench/README.md): it is as
+// accurate as the double evaluations and costs less than four float ones, so the multilayer BSDF
+// uses it for all four hero wavelengths (core/src/bsdfs/multilayer.cpp).
 struct alignas(32) MultilayerLanesLayer {
   double n[kAiryLanes], k[kAiryLanes];  // layer index n + ik per lane, k ≥ 0
   double thickness_nm[kAiryLanes];      // ≥ 0

@@ -33,26 +33,12 @@
 // - thicknesses up to 20 µm and strongly absorbing films: only e^{iδ} with Im δ ≥ 0 appears,
 //   which underflows to 0 instead of overflowing.
 //
-// Precision and the renderer's choice (bench/optics_precision_bench.cpp, Release, thread CPU
-// time on the shared 2-core EPYC; error = max over R_s, R_p, T_s, T_p against the long double
-// evaluation, 31680 cases: 2 ambients × 6 films × 3 substrates × 8 thicknesses 0–20 µm × 22
-// angles incl. 89.9°, 90° and the critical angles × 5 wavelengths):
+// Precision and cost of each evaluation against a long double one, over ambients, films,
+// substrates, thicknesses 0–20 µm, angles up to 90° and the critical angles, are measured by
+// bench/optics_precision_bench.cpp (figures in bench/README.md).
 //
-//   |                 | error d ≤ 1.5 µm (p99 / max) | d = 5, 20 µm (max) | critical angles (max) |
-//   |-----------------|------------------------------|--------------------|-----------------------|
-//   | float           | 1.3e-6 / 1.8e-5              | 1.4e-4             | 1.5e-4                |
-//   | double          | 1.6e-15 / 2.1e-13            | 2.4e-13            | 1.5e-7 (√ε, any code) |
-//   | airy_film_lanes | 1.5e-15 / 3.1e-14            | 2.1e-13            | 1.5e-7 (√ε, any code) |
-//
-//   | cost, ns of CPU time per call          | float | double |  (plain fresnel_dielectric: 6.9 ns)
-//   |----------------------------------------|-------|--------|
-//   | airy_film (1 wavelength)               |  256  |  130   |
-//   | AiryFilm: prepare + 4 λ                |  380  |  291   |
-//   | airy_film_lanes, 4 λ, lossless film    |       |   80   |
-//   | airy_film_lanes, 4 λ, absorbing film   |       |  155   |
-//
-// Double costs less than float here (the float path needs double for its divisions and square
-// roots anyway, to keep their range), and is ~1e8 times more accurate. The renderer uses
+// Double costs no more than float here (the float path needs double for its divisions and
+// square roots anyway, to keep their range), and is far more accurate. The renderer uses
 // airy_film_lanes (below): the four hero wavelengths in the four lanes of one evaluation in
 // double, dispersive or not, converted to float at the end. The float overloads exist for the
 // measurement and for callers that need no better than 1e-4. At a critical angle R and T

@@ -99,8 +99,6 @@ class ConductorBsdf final : public Bsdf {
 
 }  // namespace
 
-std::vector<std::string> conductor_material_names() { return {std::begin(kMaterials), std::end(kMaterials)}; }
-
 ConductorIndex named_conductor_index(const std::string& material) {
   if (std::find_if(std::begin(kMaterials), std::end(kMaterials), [&](const char* m) { return material == m; }) ==
       std::end(kMaterials))

@@ -35,26 +35,21 @@ void check_conductor_index(const ConductorIndex& index) {
 }
 
 ConductorIndex conductor_index_parameter(const SceneNode& node) {
-  const auto fail = [&](const std::string& msg) -> void { throw SceneError(node.loc, node.describe() + ": " + msg); };
   const bool has_index = node.has("eta") || node.has("k") || node.child_named("eta") || node.child_named("k");
   const bool has_material = node.has("material");
   const std::string material = node.get_string("material", "none");
-  try {
+  // The library's refusals (an unknown material, a negative n or k) name the parameter.
+  return node.with_parameter("", [&] {
     ConductorIndex index;
     if (has_material && material != "none") {
-      if (has_index) fail("give either 'material' or 'eta'/'k', not both");
+      if (has_index) node.fail("", "give either 'material' or 'eta'/'k', not both");
       index = named_conductor_index(material);
     } else if (has_index) {
       index = {unbounded_property(node, "eta", 0.0f), unbounded_property(node, "k", 1.0f)};
     }
     check_conductor_index(index);
     return index;
-  } catch (const SceneError&) {
-    throw;
-  } catch (const std::exception& e) {
-    fail(e.what());
-  }
-  return {};  // unreachable
+  });
 }
 
 std::vector<ParameterDoc> conductor_index_docs() {

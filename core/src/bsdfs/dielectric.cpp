@@ -174,15 +174,11 @@ std::unique_ptr<Bsdf> build_dielectric_bsdf(const SceneNode& node, std::shared_p
   auto r = reflectance_property(node, "specular_reflectance", 1.0f);
   auto t = reflectance_property(node, "specular_transmittance", 1.0f);
   auto sigma_a = unbounded_property(node, "sigma_a", 0.0f);
-  try {
+  // What make_dielectric_bsdf refuses beyond the readers above is the absorption.
+  return node.with_parameter("sigma_a", [&] {
     return make_dielectric_bsdf(std::move(int_ior), std::move(ext_ior), std::move(r), std::move(t), std::move(coating),
                                 std::move(sigma_a));
-  } catch (const std::invalid_argument& e) {
-    const Property* p = node.find("sigma_a");
-    const auto child = node.child_named("sigma_a");
-    throw SceneError(p ? p->loc : child ? child->loc : node.loc,
-                     node.describe() + ": parameter 'sigma_a': " + e.what());
-  }
+  });
 }
 
 Plugin<BsdfFactory> dielectric_plugin() {

@@ -24,9 +24,6 @@ std::string format_number(double v) {
 // tabulated), or a nested sellmeier / cauchy / irregular / uniform spectrum plugin.
 std::shared_ptr<const IorSpectrum> ior_parameter(const SceneNode& node, const std::string& name,
                                                  double default_eta) {
-  const auto fail = [&](const SourceLocation& loc, const std::string& msg) {
-    throw SceneError(loc, node.describe() + ": parameter '" + name + "': " + msg);
-  };
   if (auto child = node.child_named(name)) return ior_from_spectrum_node(node, name, *child);
   const Property* p = node.find(name);
   double value = default_eta;
@@ -38,7 +35,7 @@ std::shared_ptr<const IorSpectrum> ior_parameter(const SceneNode& node, const st
         break;
       case PropertyType::Spectrum:
         if (!p->wavelengths_nm.empty()) return ior_from_tabulated_property(node, *p);
-        if (p->values.size() != 1) fail(p->loc, "needs one uniform value or (nm:index) pairs");
+        if (p->values.size() != 1) node.fail(name, "needs one uniform value or (nm:index) pairs");
         value = p->values[0];
         break;
       case PropertyType::String: {
@@ -47,7 +44,7 @@ std::shared_ptr<const IorSpectrum> ior_parameter(const SceneNode& node, const st
           if (p->text.compare(0, prefix.size(), prefix) == 0) return make_named_glass(p->text.substr(prefix.size()));
           value = named_constant_ior(p->text);
         } catch (const std::invalid_argument& e) {
-          fail(p->loc, std::string(e.what()) + " (or \"glass:<name>\" with a glass from: " + [] {
+          node.fail(name, std::string(e.what()) + " (or \"glass:<name>\" with a glass from: " + [] {
             std::string s;
             for (const std::string& g : named_glass_names()) s += (s.empty() ? "" : ", ") + g;
             return s;
@@ -56,18 +53,17 @@ std::shared_ptr<const IorSpectrum> ior_parameter(const SceneNode& node, const st
         break;
       }
       default:
-        fail(p->loc, std::string("must be a float or a string, not ") + property_type_name(p->type));
+        node.fail(name, std::string("must be a float or a string, not ") + property_type_name(p->type));
     }
   }
   if (!std::isfinite(value) || !(value > 0))
-    fail(p ? p->loc : node.loc, "an index of refraction must be finite and positive, got " + format_number(value));
+    node.fail(name, "an index of refraction must be finite and positive, got " + format_number(value));
   return make_constant(value);
 }
 
 void reject_coated_ext_ior(const SceneNode& node) {
-  if (const Property* p = node.find("ext_ior"))
-    throw SceneError(p->loc, node.describe() + ": parameter 'ext_ior': a coated base takes its exterior "
-                                               "index from the coating; set ext_ior on the coating");
+  if (node.has("ext_ior"))
+    node.fail("ext_ior", "a coated base takes its exterior index from the coating; set ext_ior on the coating");
 }
 
 std::shared_ptr<const IorSpectrum> ext_ior_parameter(const SceneNode& node, bool coated, double default_eta) {

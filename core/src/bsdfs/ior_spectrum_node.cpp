@@ -87,11 +87,7 @@ std::shared_ptr<const IorSpectrum> ior_from_spectrum_node(const SceneNode& paren
 }
 
 std::shared_ptr<const IorSpectrum> ior_from_tabulated_property(const SceneNode& parent, const Property& p) {
-  try {
-    return make_tabulated_ior(p.wavelengths_nm, p.values);
-  } catch (const std::invalid_argument& e) {
-    throw SceneError(p.loc, parent.describe() + ": parameter '" + p.name + "': " + e.what());
-  }
+  return parent.with_parameter(p.name, [&] { return make_tabulated_ior(p.wavelengths_nm, p.values); });
 }
 
 }  // namespace spectra

@@ -12,31 +12,29 @@ namespace {
 
 float roughness(const SceneNode& node, const std::string& name) {
   if (auto child = node.child_named(name))
-    throw SceneError(child->loc, node.describe() + ": parameter '" + name + "': a nested " + child->category +
-                                     " is not supported; give a float");
-  const Property* p = node.find(name);
+    node.fail(name, "a nested " + child->category + " is not supported; give a float");
   const double alpha = node.get_float(name);
   if (!std::isfinite(alpha) || !(alpha >= 0)) {
     std::ostringstream s;
-    s << node.describe() << ": parameter '" << name << "' must be a finite roughness >= 0, got " << alpha;
-    throw SceneError(p ? p->loc : node.loc, s.str());
+    s << "must be a finite roughness >= 0, got " << alpha;
+    node.fail(name, s.str());
   }
   return float(alpha);
 }
 
 }  // namespace
 
-MicrofacetDistribution microfacet_parameter(const SceneNode& node) {
+MicrofacetDistribution microfacet_parameter(const SceneNode& node, bool anisotropic) {
   const std::string distribution = node.get_string("distribution", "beckmann");
-  if (distribution != "ggx" && distribution != "beckmann") {
-    const Property* p = node.find("distribution");
-    throw SceneError(p ? p->loc : node.loc, node.describe() + ": parameter 'distribution': '" + distribution +
-                                                "' is not supported (supported: ggx, beckmann)");
-  }
+  if (distribution != "ggx" && distribution != "beckmann")
+    node.fail("distribution", "'" + distribution + "' is not supported (supported: ggx, beckmann)");
   const MicrofacetType type = distribution == "beckmann" ? MicrofacetType::Beckmann : MicrofacetType::Ggx;
   const bool sample_visible = node.get_bool("sample_visible", true);
   const auto given = [&](const char* name) { return node.has(name) || node.child_named(name) != nullptr; };
   const bool has_u = given("alpha_u"), has_v = given("alpha_v");
+  if (!anisotropic && (has_u || has_v))
+    node.fail(has_u ? "alpha_u" : "alpha_v",
+              "anisotropic roughness is not supported by " + node.type + " (as in Mitsuba 3); use 'alpha'");
   if (given("alpha")) {
     if (has_u || has_v)
       throw SceneError(node.loc, node.describe() + ": parameter 'alpha': give either 'alpha' or 'alpha_u'/'alpha_v', not both");

@@ -19,7 +19,8 @@
 
 namespace spectra {
 
-MicrofacetDistribution microfacet_parameter(const SceneNode& node);
+// With `anisotropic` false (roughplastic, as Mitsuba 3), alpha_u and alpha_v are refused.
+MicrofacetDistribution microfacet_parameter(const SceneNode& node, bool anisotropic = true);
 // The rows of the table above for a plugin's parameter table (plugin_registry.h); without
 // alpha_u / alpha_v for an isotropic-only plugin.
 std::vector<ParameterDoc> microfacet_parameter_docs(bool anisotropic);

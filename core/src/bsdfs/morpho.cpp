@@ -23,7 +23,7 @@ constexpr float kSqrtPi = 1.77245385090551602730f;
 // The lamellae of one ridge as a multilayer stack. Its unpolarised reflectance R and the
 // transmittance T into the air under it are tabulated once over wavelength and incidence cosine
 // from the double-precision transfer-matrix result (multilayer.h), then interpolated
-// bilinearly: one exact evaluation costs ~1 µs per wavelength and a BSDF evaluation needs three
+// bilinearly: one exact evaluation is a transfer-matrix product per wavelength, and a BSDF evaluation needs three
 // per hero wavelength. Both vary slowly on the grid: the reflection band of a stack of a few
 // lamellae is tens of nm wide, and the phase n·d·cosθ of every layer is smooth in cosθ
 // (the test suite bounds the interpolation error against direct evaluation).

@@ -162,40 +162,28 @@ std::unique_ptr<Bsdf> build_multilayer_bsdf(const SceneNode& node) {
       continue;
     }
     const SceneNode& l = *child;
-    const auto at = [&](const char* name) { return l.find(name) ? l.find(name)->loc : l.loc; };
-    if (!l.has("thickness"))
-      throw SceneError(l.loc, l.describe() + ": missing parameter 'thickness' (the layer thickness in nm)");
-    if (!l.has("ior") && !l.child_named("ior"))
-      throw SceneError(l.loc, l.describe() + ": missing parameter 'ior' (the layer's index of refraction)");
+    if (!l.has("thickness")) l.fail("", "missing parameter 'thickness' (the layer thickness in nm)");
+    if (!l.has("ior") && !l.child_named("ior")) l.fail("", "missing parameter 'ior' (the layer's index of refraction)");
     StackLayer s;
     s.ior = ior_parameter(l, "ior", 1.0);
     s.k = float(l.get_float("k", 0.0));
     s.thickness_nm = float(l.get_float("thickness"));
-    if (!(s.k >= 0))
-      throw SceneError(at("k"), l.describe() + ": parameter 'k' must be >= 0, got " + format_number(s.k));
+    if (!(s.k >= 0)) l.fail("k", "must be >= 0, got " + format_number(s.k));
     if (!(s.thickness_nm >= 0 && s.thickness_nm <= kMaxThicknessNm))
-      throw SceneError(at("thickness"), l.describe() + ": parameter 'thickness' must lie in [0, 20000] nm, got " +
-                                            format_number(s.thickness_nm));
+      l.fail("thickness", "must lie in [0, 20000] nm, got " + format_number(s.thickness_nm));
     l.check_all_used();
     layers.push_back(std::move(s));
   }
-  if (layers.empty())
-    throw SceneError(node.loc, node.describe() + ": needs at least one nested <bsdf type=\"layer\">");
+  if (layers.empty()) node.fail("", "needs at least one nested <bsdf type=\"layer\">");
   const int64_t repeat = node.get_int("repeat", 1);
   if (repeat < 1 || uint64_t(repeat) * layers.size() > kMaxLayers)
-    throw SceneError(node.find("repeat") ? node.find("repeat")->loc : node.loc,
-                     node.describe() + ": parameter 'repeat' must be >= 1 with at most " +
-                         std::to_string(kMaxLayers) + " layers in all, got " + std::to_string(repeat) + " x " +
-                         std::to_string(layers.size()));
+    node.fail("repeat", "must be >= 1 with at most " + std::to_string(kMaxLayers) + " layers in all, got " +
+                            std::to_string(repeat) + " x " + std::to_string(layers.size()));
   std::vector<StackLayer> stack;
   for (int64_t r = 0; r < repeat; ++r) stack.insert(stack.end(), layers.begin(), layers.end());
   auto ext_ior = ior_parameter(node, "ext_ior", 1.0);
-  std::shared_ptr<const FresnelTerm> term;
-  try {
-    term = make_multilayer_term(std::move(ext_ior), std::move(stack));
-  } catch (const std::invalid_argument& e) {
-    throw SceneError(node.loc, node.describe() + ": " + e.what());
-  }
+  std::shared_ptr<const FresnelTerm> term =
+      node.with_parameter("", [&] { return make_multilayer_term(std::move(ext_ior), std::move(stack)); });
   return build_coated_base(node, bases, std::move(term), "multilayer");
 }
 

@@ -126,7 +126,9 @@ std::unique_ptr<Bsdf> make_plastic_bsdf(float eta, std::shared_ptr<const Texture
 
 std::unique_ptr<Bsdf> build_plastic_bsdf(const SceneNode& node) {
   const PlasticParameters p = read_plastic_parameters(node);
-  return make_plastic_bsdf(p.eta, p.diffuse_reflectance, p.specular_reflectance, p.nonlinear);
+  return node.with_parameter(p.eta_parameter, [&] {
+    return make_plastic_bsdf(p.eta, p.diffuse_reflectance, p.specular_reflectance, p.nonlinear);
+  });
 }
 
 Plugin<BsdfFactory> plastic_plugin() {

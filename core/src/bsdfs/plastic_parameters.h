@@ -5,6 +5,7 @@
 // of 1), nonlinear (false). SceneError at the parameter's file:line for a dispersive index or a
 // relative index outside [kPlasticMinEta, kPlasticMaxEta] (plastic.h says why).
 #include <memory>
+#include <string>
 
 #include "spectra/scene_description.h"
 #include "spectra/texture.h"
@@ -13,6 +14,7 @@ namespace spectra {
 
 struct PlasticParameters {
   float eta = 1.0f;  // int_ior / ext_ior
+  std::string eta_parameter;  // where a refused eta is reported: int_ior, or ext_ior when only it is given
   std::shared_ptr<const Texture> diffuse_reflectance;
   std::shared_ptr<const Texture> specular_reflectance;  // null when the scene does not give it
   bool nonlinear = false;

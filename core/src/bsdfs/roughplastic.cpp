@@ -9,6 +9,7 @@
 #include "bsdfs/microfacet_parameter.h"
 #include "bsdfs/one_pass_bsdf.h"
 #include "bsdfs/plastic_parameters.h"
+#include "bsdfs/rough_coating.h"
 #include "spectra/bsdfs/plastic.h"
 #include "spectra/fresnel.h"
 #include "spectra/scene_error.h"
@@ -235,19 +236,10 @@ std::unique_ptr<Bsdf> make_roughplastic_bsdf(float eta, const MicrofacetDistribu
 
 std::unique_ptr<Bsdf> build_roughplastic_bsdf(const SceneNode& node) {
   const PlasticParameters p = read_plastic_parameters(node);
-  if (p.eta == 1.0f) {
-    const Property* ior = node.find("int_ior");
-    throw SceneError(ior ? ior->loc : node.loc, node.describe() +
-                                                    ": parameters 'int_ior' / 'ext_ior': the indices must differ "
-                                                    "(a coating of the ambient index has no rough interface)");
-  }
-  if (node.has("alpha_u") || node.has("alpha_v")) {
-    const Property* a = node.find(node.has("alpha_u") ? "alpha_u" : "alpha_v");
-    throw SceneError(a->loc, node.describe() + ": parameter '" + a->name +
-                                 "': anisotropic roughness is not supported by roughplastic (as in Mitsuba 3); use 'alpha'");
-  }
-  const MicrofacetDistribution distribution = microfacet_parameter(node);
-  return make_roughplastic_bsdf(p.eta, distribution, p.diffuse_reflectance, p.specular_reflectance, p.nonlinear);
+  const MicrofacetDistribution distribution = microfacet_parameter(node, /*anisotropic=*/false);
+  return node.with_parameter(p.eta_parameter, [&] {
+    return make_roughplastic_bsdf(p.eta, distribution, p.diffuse_reflectance, p.specular_reflectance, p.nonlinear);
+  });
 }
 
 Plugin<BsdfFactory> roughplastic_plugin() {

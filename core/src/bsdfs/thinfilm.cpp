@@ -163,13 +163,9 @@ std::shared_ptr<const FresnelTerm> make_thin_film_term(std::shared_ptr<const Ior
 }
 
 std::unique_ptr<Bsdf> build_thinfilm_bsdf(const SceneNode& node) {
-  const auto fail = [&](const SourceLocation& loc, const std::string& msg) {
-    throw SceneError(loc, node.describe() + ": " + msg);
-  };
   if (!node.has("thickness") && !node.child_named("thickness"))
-    fail(node.loc, "missing parameter 'thickness' (the film thickness in nm, a float or a texture)");
+    node.fail("", "missing parameter 'thickness' (the film thickness in nm, a float or a texture)");
   const Property* thickness_p = node.find("thickness");
-  const SourceLocation thickness_loc = thickness_p ? thickness_p->loc : node.child_named("thickness")->loc;
   float thickness_nm = 0.0f;
   std::shared_ptr<const Texture> thickness_texture;
   if (thickness_p && (thickness_p->type == PropertyType::Float || thickness_p->type == PropertyType::Integer)) {
@@ -182,18 +178,9 @@ std::unique_ptr<Bsdf> build_thinfilm_bsdf(const SceneNode& node) {
   auto film_ior = ior_parameter(node, "film_ior", 1.33);
   auto ext_ior = ior_parameter(node, "ext_ior", 1.0);
   std::shared_ptr<Spectrum> film_k = unbounded_property(node, "film_k", 0.0f);
-  const SourceLocation film_k_loc = node.find("film_k") ? node.find("film_k")->loc : node.loc;
-  try {
-    check_film_k(*film_k);
-  } catch (const std::invalid_argument& e) {
-    fail(film_k_loc, e.what());
-  }
-  std::shared_ptr<const FresnelTerm> term;
-  try {
-    term = make_thin_film_term(ext_ior, film_ior, film_k, thickness_nm, thickness_texture);
-  } catch (const std::invalid_argument& e) {
-    fail(thickness_loc, e.what());
-  }
+  node.with_parameter("film_k", [&] { check_film_k(*film_k); });
+  std::shared_ptr<const FresnelTerm> term = node.with_parameter(
+      "thickness", [&] { return make_thin_film_term(ext_ior, film_ior, film_k, thickness_nm, thickness_texture); });
   return build_coated_base(node, node.children_of("bsdf"), std::move(term), "thinfilm");
 }
 

@@ -220,12 +220,7 @@ std::shared_ptr<Emitter> build_envmap_emitter(const SceneNode& node, std::vector
   auto where = [&](const std::string& what) {
     return node.describe() + ": parameter 'filename' (\"" + file->text + "\"): " + what;
   };
-  BitmapData image;
-  try {
-    image = load_bitmap_file(path, node.limits);
-  } catch (const std::runtime_error& e) {
-    throw SceneError(file->loc, where(e.what()));
-  }
+  const BitmapData image = node.with_parameter("filename", [&] { return load_bitmap_file(path, node.limits); });
   if (image.width != 2 * image.height)
     warnings.push_back(file->loc.to_string() + ": " +
                        where("the map is " + std::to_string(image.width) + " × " + std::to_string(image.height) +

@@ -2,8 +2,8 @@
 // The `$name` parameters of a scene (private to core/src/scene): `-D` overrides, then the
 // `<default>`s seen so far in document order. Substitution replaces `$` + the longest declared
 // name that follows it (Mitsuba 3's rule, src/core/xml.cpp). Names live in a trie, so finding
-// the match costs the length of the text walked, never the number of parameters: a scene with
-// 20,000 uses and as many defaults took 8.7 s when every `$` compared every name.
+// the match costs the length of the text walked, never the number of parameters: comparing every
+// `$` with every name made a scene with tens of thousands of each take seconds to load.
 #include <cstddef>
 #include <map>
 #include <string>

@@ -38,13 +38,12 @@ std::unique_ptr<Bsdf> make_conductor_bsdf(std::shared_ptr<Spectrum> eta, std::sh
                                           std::shared_ptr<Spectrum> specular_reflectance,
                                           std::shared_ptr<const FresnelTerm> coating = nullptr);
 
-// The tabulated complex index of a named metal (one of conductor_material_names(), case
+// The tabulated complex index of a named metal (Ag, Al, Au or Cu, case
 // sensitive as in Mitsuba); throws std::invalid_argument listing the names on an unknown one.
 struct ConductorIndex {
   std::shared_ptr<Spectrum> eta, k;
 };
 ConductorIndex named_conductor_index(const std::string& material);
-std::vector<std::string> conductor_material_names();  // Ag, Al, Au, Cu
 
 // Builds the plugin from its scene node; SceneError naming the parameter on bad input.
 std::unique_ptr<Bsdf> build_conductor_bsdf(const SceneNode& node,

@@ -7,10 +7,9 @@
 // energy, lobe choice and spectral termination holds here too (see thinfilm.h).
 //
 // Cost: the four hero wavelengths are the four lanes of one transfer-matrix evaluation in double
-// (multilayer_lanes, multilayer.h), dispersive layers or not, converted to float at the end; a
-// 14-layer Bragg mirror over glass costs 638 ns per BSDF sample, 14× a bare `dielectric` sample
-// (it was 9313 ns, 205×, with one float evaluation per wavelength; bench/README.md): ~40 ns per
-// lossless layer and ~130 ns per absorbing one (optics_precision_bench).
+// (multilayer_lanes, multilayer.h), dispersive layers or not, converted to float at the end; the
+// cost grows with the number of layers, more for absorbing ones (figures from
+// optics_precision_bench and thinfilm_bench in bench/README.md).
 //
 // Syntax. Mitsuba's grammar has no free-form child elements, only objects (`bsdf`, `texture`, ...)
 // and properties, so each layer is a nested `<bsdf type="layer">` node, valid only inside a

@@ -60,7 +60,6 @@
 //     <boolean name="nonlinear" value="true"/>
 //     <texture name="diffuse_reflectance" type="bitmap"><string name="filename" value="wood.jpg"/></texture>
 //   </bsdf>
-#include <array>
 #include <memory>
 
 #include "spectra/bsdf.h"
@@ -69,18 +68,6 @@
 #include "spectra/texture.h"
 
 namespace spectra {
-
-// The precomputed coating terms (above), exposed for the tests.
-struct RoughCoating {
-  static constexpr int kResolution = 64;                // Mitsuba's MI_ROUGH_TRANSMITTANCE_RES
-  std::array<float, kResolution> external_transmittance;  // T(μ_j), μ_j = j / 63
-  std::array<float, kResolution> internal_albedo;         // R(μ_j), from inside
-  float internal_reflectance = 0;                         // R_int = 2 mean_j(μ_j R(μ_j))
-  // T at any μ in [0, 1], linear between the nodes.
-  float transmittance(float cos_theta) const;
-};
-// The tables for the distribution's type and alpha (its sample_visible flag does not matter).
-RoughCoating precompute_rough_coating(const MicrofacetDistribution& distribution, float eta);
 
 // eta in [kPlasticMinEta, kPlasticMaxEta] and ≠ 1, an isotropic distribution, diffuse_reflectance
 // required, specular_reflectance may be null (a factor of 1). std::invalid_argument otherwise.
