@@ -118,11 +118,7 @@ std::unique_ptr<Bsdf> make_conductor_bsdf(std::shared_ptr<Spectrum> eta, std::sh
                                           std::shared_ptr<Spectrum> specular_reflectance,
                                           std::shared_ptr<const FresnelTerm> coating) {
   if (!specular_reflectance) specular_reflectance = make_uniform_spectrum(1.0f);
-  try {
-    check_conductor_index({eta, k});
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(std::string("conductor: ") + e.what());
-  }
+  check_conductor_index({eta, k}, "conductor");
   return std::make_unique<ConductorBsdf>(std::move(eta), std::move(k), std::move(specular_reflectance),
                                          std::move(coating));
 }

@@ -13,12 +13,12 @@ namespace spectra {
 namespace {
 
 // n and k must be finite and non-negative where paths sample them.
-void check_non_negative(const Spectrum& s, const char* name) {
+void check_non_negative(const Spectrum& s, const char* name, const std::string& prefix) {
   for (float l = kLambdaMinNm; l <= kLambdaMaxNm; l += 1.0f) {
     const float v = s.eval(l);
     if (!(v >= 0) || !std::isfinite(v)) {
       std::ostringstream msg;
-      msg << "parameter '" << name << "' must be finite and non-negative over 360-830 nm, got " << v << " at "
+      msg << prefix << "parameter '" << name << "' must be finite and non-negative over 360-830 nm, got " << v << " at "
           << l << " nm";
       throw std::invalid_argument(msg.str());
     }
@@ -27,11 +27,12 @@ void check_non_negative(const Spectrum& s, const char* name) {
 
 }  // namespace
 
-void check_conductor_index(const ConductorIndex& index) {
-  if (bool(index.eta) != bool(index.k)) throw std::invalid_argument("eta and k must be given together");
+void check_conductor_index(const ConductorIndex& index, const std::string& plugin) {
+  const std::string prefix = plugin.empty() ? "" : plugin + ": ";
+  if (bool(index.eta) != bool(index.k)) throw std::invalid_argument(prefix + "eta and k must be given together");
   if (!index.eta) return;
-  check_non_negative(*index.eta, "eta");
-  check_non_negative(*index.k, "k");
+  check_non_negative(*index.eta, "eta", prefix);
+  check_non_negative(*index.k, "k", prefix);
 }
 
 ConductorIndex conductor_index_parameter(const SceneNode& node) {

@@ -143,11 +143,7 @@ std::unique_ptr<Bsdf> make_roughconductor_bsdf(const MicrofacetDistribution& dis
                                                std::shared_ptr<Spectrum> specular_reflectance,
                                                std::shared_ptr<const FresnelTerm> coating) {
   if (!specular_reflectance) specular_reflectance = make_uniform_spectrum(1.0f);
-  try {
-    check_conductor_index({eta, k});
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(std::string("roughconductor: ") + e.what());
-  }
+  check_conductor_index({eta, k}, "roughconductor");
   return std::make_unique<RoughConductorBsdf>(distribution, std::move(eta), std::move(k),
                                               std::move(specular_reflectance), std::move(coating));
 }
