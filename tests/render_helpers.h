@@ -2,9 +2,12 @@
 // Helpers for tests that build or render small scenes written inline.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <filesystem>
 #include <map>
 #include <utility>
 #include <string>
+#include <vector>
 
 #include "spectra/image.h"
 #include "spectra/render.h"
@@ -12,6 +15,15 @@
 #include "spectra/scene_description.h"
 
 namespace spectra::test {
+
+// The showcase scenes (scenes/*.xml), sorted by path.
+inline std::vector<std::string> showcase_scene_paths() {
+  std::vector<std::string> paths;
+  for (const auto& entry : std::filesystem::directory_iterator(SPECTRA_SCENES_DIR))
+    if (entry.path().extension() == ".xml") paths.push_back(entry.path().string());
+  std::sort(paths.begin(), paths.end());
+  return paths;
+}
 
 inline RenderResult render_xml(const std::string& xml, const RenderSettings& settings = {},
                                const std::map<std::string, std::string>& defines = {}) {

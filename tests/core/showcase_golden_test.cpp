@@ -26,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "render_helpers.h"
 #include "spectra/render.h"
 #include "spectra/scene.h"
 #include "spectra/scene_builder.h"
@@ -40,14 +41,6 @@ constexpr int kResolutionDivisor = 8;
 constexpr uint32_t kSpp = 2;
 constexpr uint64_t kSeed = 7;
 const char* const kGoldenFile = SPECTRA_TEST_DATA_DIR "/showcase_golden.txt";
-
-std::vector<std::string> showcase_scenes() {
-  std::vector<std::string> paths;
-  for (const auto& entry : fs::directory_iterator(SPECTRA_SCENES_DIR))
-    if (entry.path().extension() == ".xml") paths.push_back(entry.path().string());
-  std::sort(paths.begin(), paths.end());
-  return paths;
-}
 
 // SHA-256 (FIPS 180-4) of the bytes of both buffers, in lower-case hex.
 std::string sha256_hex(const std::vector<float>& a, const std::vector<float>& b) {
@@ -122,7 +115,7 @@ TEST(ShowcaseGolden, EverySceneRendersBitIdenticalToItsGolden) {
   recorded << "# scene  width x height  SHA-256 of the float32 pixels (then spectral bins) at 1/"
            << kResolutionDivisor << " resolution, " << kSpp << " spp, seed " << kSeed
            << " (tests/core/showcase_golden_test.cpp)\n";
-  const std::vector<std::string> scenes = showcase_scenes();
+  const std::vector<std::string> scenes = test::showcase_scene_paths();
   ASSERT_FALSE(scenes.empty());
   for (const std::string& path : scenes) {
     const std::string name = fs::path(path).filename().string();

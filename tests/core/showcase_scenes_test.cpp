@@ -18,20 +18,8 @@
 namespace fs = std::filesystem;
 using namespace spectra;
 
-namespace {
-
-std::vector<std::string> showcase_scenes() {
-  std::vector<std::string> paths;
-  for (const auto& entry : fs::directory_iterator(SPECTRA_SCENES_DIR))
-    if (entry.path().extension() == ".xml") paths.push_back(entry.path().string());
-  std::sort(paths.begin(), paths.end());
-  return paths;
-}
-
-}  // namespace
-
 TEST(ShowcaseScenes, EveryOneRendersFiniteAndNonBlack) {
-  const std::vector<std::string> scenes = showcase_scenes();
+  const std::vector<std::string> scenes = test::showcase_scene_paths();
   // The gallery scenes at the least; a missing one is a failure, not a skip.
   for (const char* required : {"cbox.xml", "dispersion_sphere.xml", "bandpass_glass.xml", "blackbody_pair.xml",
                                "metals.xml", "morpho.xml", "soap_bubble.xml"})

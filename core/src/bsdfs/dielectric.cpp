@@ -187,11 +187,12 @@ Plugin<BsdfFactory> dielectric_plugin() {
             return build_dielectric_bsdf(node);
           },
           "A smooth dielectric interface, dispersive if its index is; an absorbing interior with sigma_a.",
-          {{"int_ior", "float, string or spectrum", "bk7 (1.5046)", "interior index: " + ior_forms()},
-           {"ext_ior", "same", "air (1.000277)", "exterior index, same forms"},
-           {"specular_reflectance", "spectrum, rgb, float", "1", "factor on reflection, in [0, 1] (not physical, as Mitsuba)"},
-           {"specular_transmittance", "spectrum, rgb, float", "1", "factor on refraction, in [0, 1]"},
-           {"sigma_a", "spectrum, rgb, float", "0", "absorption coefficient of the interior per unit scene length, ≥ 0 (our extension)"}}};
+          [] {
+            std::vector<ParameterDoc> p = dielectric_interface_docs("factor on refraction, in [0, 1]");
+            p.push_back({"sigma_a", "spectrum, rgb, float", "0",
+                         "absorption coefficient of the interior per unit scene length, ≥ 0 (our extension)"});
+            return p;
+          }()};
 }
 
 }  // namespace spectra

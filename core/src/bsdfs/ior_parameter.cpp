@@ -76,4 +76,11 @@ std::string ior_forms() {
   return "a number, a Mitsuba name (vacuum, air, water, bk7, diamond, ...), \"glass:<name>\" for a dispersive glass (bk7, fused-silica, sapphire, diamond, water, sf11), a nested sellmeier, cauchy, irregular or uniform spectrum, or a tabulated spectrum";
 }
 
+std::vector<ParameterDoc> dielectric_interface_docs(const std::string& transmittance_meaning) {
+  return {{"int_ior", "float, string or spectrum", "bk7 (1.5046)", "interior index: " + ior_forms()},
+          {"ext_ior", "same", "air (1.000277)", "exterior index, same forms"},
+          {"specular_reflectance", "spectrum, rgb, float", "1", "factor on reflection, in [0, 1] (not physical, as Mitsuba)"},
+          {"specular_transmittance", "spectrum, rgb, float", "1", transmittance_meaning}};
+}
+
 }  // namespace spectra

@@ -13,8 +13,10 @@
 // finite and positive, is a SceneError naming the node, the parameter and the reason.
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "spectra/ior.h"
+#include "spectra/plugin_registry.h"
 #include "spectra/sampled_wavelengths.h"
 #include "spectra/scene_description.h"
 
@@ -41,5 +43,7 @@ inline SampledSpectrum sample_eta(const IorSpectrum& ior, const SampledWavelengt
 
 // The forms ior_parameter reads, for the parameter tables (plugin_registry.h).
 std::string ior_forms();
+// int_ior, ext_ior, specular_reflectance and specular_transmittance of the dielectric plugins.
+std::vector<ParameterDoc> dielectric_interface_docs(const std::string& transmittance_meaning);
 
 }  // namespace spectra

@@ -350,10 +350,7 @@ Plugin<BsdfFactory> roughdielectric_plugin() {
           },
           "A rough dielectric interface: microfacet reflection and refraction (Walter et al. 2007).",
           [] {
-            std::vector<ParameterDoc> p = {{"int_ior", "float, string or spectrum", "bk7 (1.5046)", "interior index: " + ior_forms()},
-           {"ext_ior", "same", "air (1.000277)", "exterior index, same forms"},
-           {"specular_reflectance", "spectrum, rgb, float", "1", "factor on reflection, in [0, 1] (not physical, as Mitsuba)"},
-           {"specular_transmittance", "spectrum, rgb, float", "1", "factor on refraction, in [0, 1]"}};
+            std::vector<ParameterDoc> p = dielectric_interface_docs("factor on refraction, in [0, 1]");
             for (ParameterDoc& d : microfacet_parameter_docs(true)) p.push_back(d);
             return p;
           }()};

@@ -124,10 +124,7 @@ Plugin<BsdfFactory> thindielectric_plugin() {
             return build_thindielectric_bsdf(node);
           },
           "A thin slab (a window pane): the sum of its internal reflections, no refraction of the ray.",
-          {{"int_ior", "float, string or spectrum", "bk7 (1.5046)", "interior index: " + ior_forms()},
-           {"ext_ior", "same", "air (1.000277)", "exterior index, same forms"},
-           {"specular_reflectance", "spectrum, rgb, float", "1", "factor on reflection, in [0, 1] (not physical, as Mitsuba)"},
-           {"specular_transmittance", "spectrum, rgb, float", "1", "factor on transmission, in [0, 1]; a band-pass filter with a tabulated spectrum"}}};
+          dielectric_interface_docs("factor on transmission, in [0, 1]; a band-pass filter with a tabulated spectrum")};
 }
 
 }  // namespace spectra
