@@ -1,6 +1,8 @@
-# One GoogleTest binary per suite file (tests/core/foo_test.cpp mirrors core/src/foo.cpp).
-set(SPECTRA_SLOW_TESTS cbox_regression_test showcase_scenes_test peer_image_test flat_film_render_test
-    one_pass_sweep_test)
+# One GoogleTest binary per suite file. A suite is named after the source file it tests
+# (scene_builder_test.cpp for core/src/scene_builder.cpp) or, when it checks a property across
+# files, after that property (bsdf_reciprocity_test, showcase_golden_test).
+set(SPECTRA_SLOW_TESTS cbox_regression_test showcase_scenes_test showcase_golden_test peer_image_test
+    flat_film_render_test one_pass_sweep_test)
 file(GLOB SPECTRA_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.cpp)
 foreach(_src ${SPECTRA_CORE_TESTS})
   get_filename_component(_name ${_src} NAME_WE)
@@ -10,7 +12,8 @@ foreach(_src ${SPECTRA_CORE_TESTS})
   target_compile_definitions(${_name} PRIVATE
     SPECTRA_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     SPECTRA_SCENES_DIR="${CMAKE_SOURCE_DIR}/scenes"
-    SPECTRA_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
+    SPECTRA_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared"
+    SPECTRA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   add_test(NAME ${_name} COMMAND ${_name})
   # Image and statistics suites take minutes under the sanitizers; scripts/test runs them in the
   # Release pass and everything else in both passes.
@@ -20,6 +23,9 @@ foreach(_src ${SPECTRA_CORE_TESTS})
     set_tests_properties(${_name} PROPERTIES LABELS core TIMEOUT 900)
   endif()
 endforeach()
+# The golden images' SHA-256 (OpenSSL is also the service's digest).
+find_package(OpenSSL REQUIRED)
+target_link_libraries(showcase_golden_test PRIVATE OpenSSL::Crypto)
 
 # The render job service: an in-process server on a loopback port per suite.
 if(SPECTRA_BUILD_SERVICE)

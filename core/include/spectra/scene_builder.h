@@ -1,7 +1,7 @@
 #pragma once
 // Builds a renderable Scene from a SceneDescription: only the plugins the scene names, each
-// from its parameters, with every unread parameter reported as an error. Plugin constructors
-// are named in one registry (scene_builder.cpp), not by static self-registration.
+// from its parameters, with every unread parameter reported as an error. Each plugin is
+// built through its category's registry (plugin_registry.h), not by static self-registration.
 #include <memory>
 #include <string>
 #include <vector>

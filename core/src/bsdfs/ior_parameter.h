@@ -13,8 +13,10 @@
 // finite and positive, is a SceneError naming the node, the parameter and the reason.
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "spectra/ior.h"
+#include "spectra/plugin_registry.h"
 #include "spectra/sampled_wavelengths.h"
 #include "spectra/scene_description.h"
 
@@ -38,5 +40,10 @@ inline SampledSpectrum sample_eta(const IorSpectrum& ior, const SampledWavelengt
   for (int i = 0; i < kNumWavelengths; ++i) s[i] = float(ior.eta(w.lambda_nm(i)));
   return s;
 }
+
+// The forms ior_parameter reads, for the parameter tables (plugin_registry.h).
+std::string ior_forms();
+// int_ior, ext_ior, specular_reflectance and specular_transmittance of the dielectric plugins.
+std::vector<ParameterDoc> dielectric_interface_docs(const std::string& transmittance_meaning);
 
 }  // namespace spectra

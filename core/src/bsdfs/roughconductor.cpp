@@ -10,6 +10,7 @@
 #include "spectra/fresnel.h"
 #include "spectra/scene_error.h"
 #include "spectra/spectrum_property.h"
+#include "spectra/plugin_registry.h"
 
 namespace spectra {
 
@@ -142,11 +143,7 @@ std::unique_ptr<Bsdf> make_roughconductor_bsdf(const MicrofacetDistribution& dis
                                                std::shared_ptr<Spectrum> specular_reflectance,
                                                std::shared_ptr<const FresnelTerm> coating) {
   if (!specular_reflectance) specular_reflectance = make_uniform_spectrum(1.0f);
-  try {
-    check_conductor_index({eta, k});
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(std::string("roughconductor: ") + e.what());
-  }
+  check_conductor_index({eta, k}, "roughconductor");
   return std::make_unique<RoughConductorBsdf>(distribution, std::move(eta), std::move(k),
                                               std::move(specular_reflectance), std::move(coating));
 }
@@ -159,6 +156,19 @@ std::unique_ptr<Bsdf> build_roughconductor_bsdf(const SceneNode& node, std::shar
   const MicrofacetDistribution distribution = microfacet_parameter(node);
   return make_roughconductor_bsdf(distribution, std::move(index.eta), std::move(index.k),
                                   reflectance_property(node, "specular_reflectance", 1.0f), std::move(coating));
+}
+
+Plugin<BsdfFactory> roughconductor_plugin() {
+  return {"roughconductor",
+          [](const SceneNode& node, BuildContext&) -> std::shared_ptr<const Bsdf> {
+            return build_roughconductor_bsdf(node);
+          },
+          "A rough metal: microfacet reflection (Walter et al. 2007) with the complex Fresnel term.",
+          [] {
+            std::vector<ParameterDoc> p = conductor_index_docs();
+            for (ParameterDoc& d : microfacet_parameter_docs(true)) p.push_back(d);
+            return p;
+          }()};
 }
 
 }  // namespace spectra
