@@ -264,7 +264,7 @@ void Film::merge(FilmTile&& tile) {
   tiles_.push_back(std::move(owned));
 }
 
-Film::Sums Film::reduce(bool with_spectral) const {
+void Film::fold_tiles(Sums& sums, int bins) const {
   std::lock_guard<std::mutex> lock(mutex_);
   std::vector<const FilmTile*> order;
   order.reserve(tiles_.size());
@@ -274,16 +274,27 @@ Film::Sums Film::reduce(bool with_spectral) const {
   };
   std::sort(order.begin(), order.end(),
             [&](const FilmTile* a, const FilmTile* b) { return key(a) < key(b); });
+  for (const FilmTile* t : order)
+    fold(t->x0_, t->y0_, t->x1_, t->y1_, settings_.width, bins, t->xyzw_, t->spectral_, sums.xyzw,
+         bins > 0 ? &sums.spectral : nullptr);
+}
 
+Film::Sums Film::reduce(bool with_spectral) const {
   Sums sums;
   const size_t pixels = size_t(settings_.width) * size_t(settings_.height);
   sums.xyzw.assign(4 * pixels, 0.0);
   const int bins = with_spectral ? settings_.spectral_bins : 0;
   if (bins > 0) sums.spectral.assign(pixels * size_t(bins), 0.0f);
-  for (const FilmTile* t : order)
-    fold(t->x0_, t->y0_, t->x1_, t->y1_, settings_.width, bins, t->xyzw_, t->spectral_, sums.xyzw,
-         bins > 0 ? &sums.spectral : nullptr);
+  fold_tiles(sums, bins);
+  if (shared_) shared_->fold_tiles(sums, bins);
   return sums;
+}
+
+void Film::add_shared(const Film& shared) {
+  if (shared.settings_.width != settings_.width || shared.settings_.height != settings_.height ||
+      shared.settings_.spectral_bins != settings_.spectral_bins)
+    throw std::invalid_argument("Film::add_shared: the films differ in size or spectral bins");
+  shared_ = &shared;
 }
 
 RgbImage Film::develop() const {
@@ -319,9 +330,12 @@ std::vector<float> Film::develop_spectral() const {
 }
 
 int64_t Film::invalid_samples() const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  int64_t n = invalid_samples_;
-  return n;
+  int64_t n = 0;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    n = invalid_samples_;
+  }
+  return shared_ ? n + shared_->invalid_samples() : n;
 }
 
 }  // namespace spectra

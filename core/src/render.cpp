@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <mutex>
+#include <optional>
 
 #include "render_tiles.h"
 #include "spectra/scene.h"
@@ -29,7 +30,7 @@ std::vector<Tile> make_tiles(int width, int height, int size) {
 }  // namespace
 
 RenderStats render_tiles(const Scene& scene, const RenderSettings& settings, std::deque<Film>& films,
-                         const PacketIntegrand& integrand, const ProgressCallback& progress,
+                         Film* shared, const PacketIntegrand& integrand, const ProgressCallback& progress,
                          const CancelToken* cancel) {
   SamplerSettings sampler_settings = scene.sampler;
   if (settings.spp) sampler_settings.sample_count = settings.spp;
@@ -50,6 +51,8 @@ RenderStats render_tiles(const Scene& scene, const RenderSettings& settings, std
     std::vector<FilmTile> film_tiles;
     film_tiles.reserve(films.size());
     for (Film& film : films) film_tiles.push_back(film.make_tile(t.x0, t.y0, t.x1, t.y1));
+    std::optional<FilmTile> shared_tile;
+    if (shared) shared_tile.emplace(shared->make_tile(t.x0, t.y0, t.x1, t.y1));
     // The tile's samples go to the integrator kRayPacketSize at a time, in the order (y, x, s),
     // each with its own sampler; the films receive them in that same order whatever the
     // packet size, so the image does not depend on it or on the thread count.
@@ -63,9 +66,14 @@ RenderStats render_tiles(const Scene& scene, const RenderSettings& settings, std
     int count = 0;
     PathStats ps;
     const auto flush = [&] {
-      integrand(camera_rays, w, lanes, count, L.data(), ps);
-      for (int i = 0; i < count; ++i)
-        FilmTile::add_sample_to_each(film_tiles.data(), film_count, film_pos[i], &L[size_t(i) * film_count], w[i]);
+      bool same[kRayPacketSize] = {};
+      integrand(camera_rays, w, lanes, count, L.data(), same, ps);
+      for (int i = 0; i < count; ++i) {
+        if (same[i] && shared_tile)
+          shared_tile->add_sample(film_pos[i], L[size_t(i) * film_count], w[i]);
+        else
+          FilmTile::add_sample_to_each(film_tiles.data(), film_count, film_pos[i], &L[size_t(i) * film_count], w[i]);
+      }
       count = 0;
     };
     for (int y = t.y0; y < t.y1; ++y) {
@@ -86,6 +94,7 @@ RenderStats render_tiles(const Scene& scene, const RenderSettings& settings, std
     rays += ps.rays;
     terminated += ps.secondary_terminated;
     for (int k = 0; k < film_count; ++k) films[k].merge(std::move(film_tiles[k]));
+    if (shared_tile) shared->merge(std::move(*shared_tile));
     const int done = ++tiles_done;
     if (progress) progress(done, int(tiles.size()));
   };
@@ -132,8 +141,8 @@ RenderResult render(const Scene& scene, const RenderSettings& settings,
   films.emplace_back(scene.film);
   const Integrator& integrator = *scene.integrator;
   const RenderStats stats = render_tiles(
-      scene, settings, films,
-      [&](const Ray* rays, SampledWavelengths* w, Sampler* const* samplers, int count, SampledSpectrum* L,
+      scene, settings, films, nullptr,
+      [&](const Ray* rays, SampledWavelengths* w, Sampler* const* samplers, int count, SampledSpectrum* L, bool*,
           PathStats& ps) { integrator.Li_packet(scene, rays, w, samplers, count, L, ps); },
       progress, cancel);
   return develop_result(films[0], stats);

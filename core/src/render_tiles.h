@@ -14,14 +14,18 @@
 
 namespace spectra {
 
-// Radiance for `count` camera rays, into L[i * films + k] for ray i and film k.
+// Radiance for `count` camera rays, into L[i * films + k] for ray i and film k. With several
+// films, same[i] may be set true when ray i's radiance is the same for every film (the path met
+// nothing that differs between them): L[i * films] alone is then read.
 using PacketIntegrand = std::function<void(const Ray* rays, SampledWavelengths* w, Sampler* const* samplers,
-                                           int count, SampledSpectrum* L, PathStats& stats)>;
+                                           int count, SampledSpectrum* L, bool* same, PathStats& stats)>;
 
 // Renders into every film of `films` (all made from scene.film; a deque, as films do not move).
-// Returns the statistics but the films' invalid sample counts, which develop_result() adds.
+// A sample that is the same for every film goes once to `shared` when given, which each film
+// then adds (Film::add_shared). Returns the statistics but the films' invalid sample counts,
+// which develop_result() adds.
 RenderStats render_tiles(const Scene& scene, const RenderSettings& settings, std::deque<Film>& films,
-                         const PacketIntegrand& integrand, const ProgressCallback& progress,
+                         Film* shared, const PacketIntegrand& integrand, const ProgressCallback& progress,
                          const CancelToken* cancel);
 
 // The image (and spectral bins, when the film has them) of `film`, with `stats` and its invalid samples.

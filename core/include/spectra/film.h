@@ -110,6 +110,11 @@ class Film {
   // merged twice.
   void merge(FilmTile&& tile);
 
+  // From now on develop(), develop_spectral() and invalid_samples() include what `shared` (same
+  // size and bins; it must outlive this film) received: the samples that every film of a
+  // one-pass sweep shares, splatted once. Throws std::invalid_argument for a film of another size.
+  void add_shared(const Film& shared);
+
   // Linear sRGB (Rec. 709, D65 white) of the weighted XYZ mean per pixel.
   RgbImage develop() const;
   // Spectral radiance per bin: the mean over each bin of the radiance spectrum (per nm), as the
@@ -134,7 +139,9 @@ class Film {
     std::vector<double> xyzw;
     std::vector<float> spectral;
   };
-  Sums reduce(bool with_spectral) const;  // all merged tiles, in the order of their bounds
+  Sums reduce(bool with_spectral) const;  // all merged tiles, in the order of their bounds, then shared_'s
+  void fold_tiles(Sums& sums, int bins) const;
+  const Film* shared_ = nullptr;
 };
 
 // Spectral EXR in the layout of Fichet et al. 2021 ("An OpenEXR Layout for Spectral Images"):

@@ -19,8 +19,11 @@ class OnePassIntegrator {
                   Sampler& sampler, PathStats& stats, SampledSpectrum* L) const = 0;
   // Li for `count` ≤ kRayPacketSize camera rays, as Integrator::Li_packet: ray i's radiance for
   // point k goes to L[i * points.count() + k], and for one point it is Li_packet's bit for bit.
+  // same[i] says whether ray i met nothing that differs between points, so that its radiance is
+  // the same for all.
   virtual void Li_packet(const Scene& scene, const SweepPoints& points, const Ray* rays, SampledWavelengths* w,
-                         Sampler* const* samplers, int count, SampledSpectrum* L, PathStats& stats) const = 0;
+                         Sampler* const* samplers, int count, SampledSpectrum* L, bool* same,
+                         PathStats& stats) const = 0;
 };
 
 // `path`'s one-pass form, with its parameters (integrator.h).

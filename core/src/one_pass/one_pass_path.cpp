@@ -44,10 +44,12 @@ class OnePassPathIntegrator final : public OnePassIntegrator {
     const int n = points.count();
     std::vector<SampledSpectrum> beta(static_cast<size_t>(n), SampledSpectrum(1.0f));
     for (int k = 0; k < n; ++k) L[k] = SampledSpectrum(0.0f);
+    bool varied = false;
     PathState path;
     path.ray = camera_ray;
     path.prev_p = camera_ray.o;
     path.beta = beta.data();
+    path.varied = &varied;
     trace(scene, points, path, w, sampler, stats, L);
   }
 
@@ -64,6 +66,9 @@ class OnePassPathIntegrator final : public OnePassIntegrator {
     int medium_shape = -1;
     int depth = 1;
     bool may_split = true;
+    // Set once anything that differs between points has touched the path (or a branch of it):
+    // until then every point's radiance is the same.
+    bool* varied = nullptr;
   };
 
   // Per-point factors of one event: `common` when the material is the same at every point,
@@ -83,6 +88,7 @@ class OnePassPathIntegrator final : public OnePassIntegrator {
 
   bool advance(PathState& p, int n, const SurfaceInteraction& si, const Bsdf& bsdf, const BsdfSample& bs,
                const Weights& weight, int shape, Sampler& sampler) const {
+    if (weight.varies) *p.varied = true;
     for (int k = 0; k < n; ++k) p.beta[k] *= weight[k];
     p.eta_scale *= bs.eta * bs.eta;
     if ((bs.lobe & (kBsdfDeltaTransmission | kBsdfGlossyTransmission)) && bsdf.interior_sigma_a())
@@ -184,6 +190,7 @@ class OnePassPathIntegrator final : public OnePassIntegrator {
       for (int k = 0; k < n; ++k) L[k] += p.beta[k] * Le * weight;
       return;
     }
+    *p.varied = true;
     for (int k = 0; k < n; ++k) {
       const SampledSpectrum Le = emitted(k);
       if (!Le.is_black()) L[k] += p.beta[k] * Le * weight;
@@ -198,6 +205,7 @@ class OnePassPathIntegrator final : public OnePassIntegrator {
       for (int k = 0; k < n; ++k) p.beta[k] *= tr;
       return;
     }
+    *p.varied = true;
     for (int k = 0; k < n; ++k) p.beta[k] *= transmittance(*points.bsdf(k, s).interior_sigma_a(), w, t);
   }
 
@@ -260,6 +268,7 @@ class OnePassPathIntegrator final : public OnePassIntegrator {
     const float u_lobe = sampler.get_1d();
     const Vec2 u_dir = sampler.get_2d();
     if (p.may_split && !bsdf.has_smooth() && bsdf.split_delta_lobes()) {
+      if (varies) *p.varied = true;
       split(scene, points, p, *si, shape, wi, u_dir, w, sampler, stats, L);
       return false;
     }
@@ -284,6 +293,7 @@ class OnePassPathIntegrator final : public OnePassIntegrator {
       bs = v.sample;
       if (bs) bsdf_weight.varies = false, bsdf_weight.common = bs->weight;
     } else {
+      *p.varied = true;
       bs = sample_mixture(points, shape, *si, wi, ls ? &wo_light : nullptr, u_lobe, u_dir, w, light_f, &pdf_light,
                           bsdf_weight);
       for (int k = 0; k < n && light_black; ++k) light_black = light_f[k].is_black();
@@ -294,6 +304,8 @@ class OnePassPathIntegrator final : public OnePassIntegrator {
       const float weight = ls->sample.is_delta ? 1.0f : power_heuristic(ls->pdf, pdf_light);
       const int e = int(ls->index);
       const bool emitter_varies = points.emitter_varies(e);
+      if (emitter_varies || light_f.varies || (p.medium_shape >= 0 && points.bsdf_varies(p.medium_shape)))
+        *p.varied = true;
       scratch.light_radiance.resize(size_t(n));
       for (int k = 0; k < n; ++k) {
         SampledSpectrum radiance = ls->sample.radiance;
@@ -341,8 +353,9 @@ class OnePassPathIntegrator final : public OnePassIntegrator {
   // their rays and shadow rays are traced as Embree packets, exactly as the path integrator
   // traces them.
   void Li_packet(const Scene& scene, const SweepPoints& points, const Ray* camera_rays, SampledWavelengths* w,
-                 Sampler* const* samplers, int count, SampledSpectrum* L, PathStats& stats) const override {
+                 Sampler* const* samplers, int count, SampledSpectrum* L, bool* same, PathStats& stats) const override {
     const int n = points.count();
+    bool varied[kRayPacketSize] = {};
     std::vector<SampledSpectrum> beta(size_t(kRayPacketSize) * n, SampledSpectrum(1.0f));
     PathState p[kRayPacketSize];
     Ray rays[kRayPacketSize], shadow_rays[kRayPacketSize];
@@ -355,6 +368,7 @@ class OnePassPathIntegrator final : public OnePassIntegrator {
       p[i].ray = rays[i] = camera_rays[i];
       p[i].prev_p = camera_rays[i].o;
       p[i].beta = beta.data() + size_t(i) * n;
+      p[i].varied = &varied[i];
       for (int k = 0; k < n; ++k) L[size_t(i) * n + k] = SampledSpectrum(0.0f);
       alive[i] = true;
       ++alive_count;
@@ -381,6 +395,7 @@ class OnePassPathIntegrator final : public OnePassIntegrator {
         if (testing[i] && !shadowed[i])
           for (int k = 0; k < n; ++k) L[size_t(i) * n + k] += lights[i].Ld[size_t(k)];
     }
+    for (int i = 0; i < count; ++i) same[i] = !varied[i];
   }
 
  private:

@@ -1,5 +1,7 @@
 #include "spectra/one_pass_sweep.h"
 
+#include <optional>
+
 #include "one_pass/one_pass_integrator.h"
 #include "one_pass/sampling_probe.h"
 #include "one_pass/sweep_points.h"
@@ -124,12 +126,17 @@ std::vector<RenderResult> OnePassSweep::render(const RenderSettings& settings, c
   if (!decision_.one_pass || !points_) throw std::logic_error("OnePassSweep::render: " + decision_.reason);
   std::deque<Film> films;
   for (int k = 0; k < points_->count(); ++k) films.emplace_back(scene_->film);
+  // The samples every point shares go to one more film, which each point's film adds: with one
+  // point there is nothing to share.
+  std::optional<Film> shared;
+  if (points_->count() > 1) {
+    shared.emplace(scene_->film);
+    for (Film& film : films) film.add_shared(*shared);
+  }
   const RenderStats stats = render_tiles(
-      *scene_, settings, films,
-      [&](const Ray* rays, SampledWavelengths* w, Sampler* const* samplers, int count, SampledSpectrum* L,
-          PathStats& ps) {
-        integrator_->Li_packet(*scene_, *points_, rays, w, samplers, count, L, ps);
-      },
+      *scene_, settings, films, shared ? &*shared : nullptr,
+      [&](const Ray* rays, SampledWavelengths* w, Sampler* const* samplers, int count, SampledSpectrum* L, bool* same,
+          PathStats& ps) { integrator_->Li_packet(*scene_, *points_, rays, w, samplers, count, L, same, ps); },
       progress, cancel);
   std::vector<RenderResult> results;
   for (const Film& film : films) results.push_back(develop_result(film, stats));
