@@ -4,6 +4,7 @@
 #include <string>
 
 #include "integrators/light_sampling.h"
+#include "integrators/packet_paths.h"
 #include "integrators/path_terms.h"
 #include "one_pass/one_pass_integrator.h"
 #include "spectra/integrator.h"
@@ -204,38 +205,23 @@ class PathIntegrator final : public Integrator {
   void Li_packet(const Scene& scene, const Ray* camera_rays, SampledWavelengths* w, Sampler* const* samplers,
                  int count, SampledSpectrum* L, PathStats& stats) const override {
     PathState p[kRayPacketSize];
-    Ray rays[kRayPacketSize], shadow_rays[kRayPacketSize];
-    bool alive[kRayPacketSize] = {}, shadowed[kRayPacketSize] = {};
-    std::optional<SurfaceInteraction> hits[kRayPacketSize];
+    Ray rays[kRayPacketSize];
     PendingLight lights[kRayPacketSize];
-    int alive_count = 0;
     for (int i = 0; i < count; ++i) {
       p[i].ray = rays[i] = camera_rays[i];
       p[i].prev_p = camera_rays[i].o;
       L[i] = SampledSpectrum(0.0f);
-      alive[i] = true;
-      ++alive_count;
     }
-    while (alive_count > 0) {
-      scene.intersect_packet(rays, alive, hits);
-      bool any_light = false, testing[kRayPacketSize] = {};
-      for (int i = 0; i < count; ++i) {
-        if (!alive[i]) continue;
-        ++stats.rays;
-        lights[i] = PendingLight();
-        alive[i] = shade(scene, p[i], hits[i], w[i], *samplers[i], stats, L[i], lights[i]);
-        if (!alive[i]) --alive_count;
-        rays[i] = p[i].ray;
-        if (lights[i].pending) {
-          shadow_rays[i] = lights[i].shadow_ray;
-          testing[i] = any_light = true;
-        }
-      }
-      if (!any_light) continue;
-      scene.occluded_packet(shadow_rays, testing, shadowed);
-      for (int i = 0; i < count; ++i)
-        if (testing[i] && !shadowed[i]) L[i] += lights[i].Ld;
-    }
+    trace_packet(
+        scene, count, rays, stats,
+        [&](int i, const std::optional<SurfaceInteraction>& hit, Ray& next, std::optional<Ray>& shadow) {
+          lights[i] = PendingLight();
+          const bool alive = shade(scene, p[i], hit, w[i], *samplers[i], stats, L[i], lights[i]);
+          next = p[i].ray;
+          if (lights[i].pending) shadow = lights[i].shadow_ray;
+          return alive;
+        },
+        [&](int i) { L[i] += lights[i].Ld; });
   }
 
  private:

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "integrators/light_sampling.h"
+#include "integrators/packet_paths.h"
 #include "integrators/path_terms.h"
 #include "one_pass/one_pass_integrator.h"
 #include "one_pass/sweep_points.h"
@@ -358,43 +359,29 @@ class OnePassPathIntegrator final : public OnePassIntegrator {
     bool varied[kRayPacketSize] = {};
     std::vector<SampledSpectrum> beta(size_t(kRayPacketSize) * n, SampledSpectrum(1.0f));
     PathState p[kRayPacketSize];
-    Ray rays[kRayPacketSize], shadow_rays[kRayPacketSize];
-    bool alive[kRayPacketSize] = {}, shadowed[kRayPacketSize] = {};
-    std::optional<SurfaceInteraction> hits[kRayPacketSize];
+    Ray rays[kRayPacketSize];
     PendingLight lights[kRayPacketSize];
     Scratch scratch[kRayPacketSize];
-    int alive_count = 0;
     for (int i = 0; i < count; ++i) {
       p[i].ray = rays[i] = camera_rays[i];
       p[i].prev_p = camera_rays[i].o;
       p[i].beta = beta.data() + size_t(i) * n;
       p[i].varied = &varied[i];
       for (int k = 0; k < n; ++k) L[size_t(i) * n + k] = SampledSpectrum(0.0f);
-      alive[i] = true;
-      ++alive_count;
     }
-    while (alive_count > 0) {
-      scene.intersect_packet(rays, alive, hits);
-      bool any_light = false, testing[kRayPacketSize] = {};
-      for (int i = 0; i < count; ++i) {
-        if (!alive[i]) continue;
-        ++stats.rays;
-        lights[i].pending = false;
-        alive[i] = shade(scene, points, p[i], hits[i], w[i], *samplers[i], stats, L + size_t(i) * n, lights[i],
-                         scratch[i]);
-        if (!alive[i]) --alive_count;
-        rays[i] = p[i].ray;
-        if (lights[i].pending) {
-          shadow_rays[i] = lights[i].shadow_ray;
-          testing[i] = any_light = true;
-        }
-      }
-      if (!any_light) continue;
-      scene.occluded_packet(shadow_rays, testing, shadowed);
-      for (int i = 0; i < count; ++i)
-        if (testing[i] && !shadowed[i])
+    trace_packet(
+        scene, count, rays, stats,
+        [&](int i, const std::optional<SurfaceInteraction>& hit, Ray& next, std::optional<Ray>& shadow) {
+          lights[i].pending = false;
+          const bool alive =
+              shade(scene, points, p[i], hit, w[i], *samplers[i], stats, L + size_t(i) * n, lights[i], scratch[i]);
+          next = p[i].ray;
+          if (lights[i].pending) shadow = lights[i].shadow_ray;
+          return alive;
+        },
+        [&](int i) {
           for (int k = 0; k < n; ++k) L[size_t(i) * n + k] += lights[i].Ld[size_t(k)];
-    }
+        });
     for (int i = 0; i < count; ++i) same[i] = !varied[i];
   }
 
