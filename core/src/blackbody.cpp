@@ -79,6 +79,8 @@ class BlackbodySpectrum final : public Spectrum {
       case BlackbodyNormalization::Luminance: log_norm = log_luminance(temperature_K); break;
     }
     log_k_ = std::log(kC1_nm) - log_norm;
+    fast_k_ = log_k_ < 700;
+    k_ = fast_k_ ? std::exp(log_k_) : 0;
     const double max_value = scale * std::exp(log_planck_unchecked(peak_nm_, temperature_K) - log_norm);
     if (!(max_value <= double(FLT_MAX)))
       throw std::invalid_argument("blackbody: parameter 'scale' (" + number(scale) +
@@ -99,6 +101,13 @@ class BlackbodySpectrum final : public Spectrum {
     const double l2 = l * l, l5 = l2 * l2 * l;
     // scale·B/N = scale·e^(ln K − x) / (λ⁵ (1 − e^(−x))): the exponent never exceeds ln(max·λ⁵),
     // so nothing overflows, and e^(−x) replaces e^x so large x only underflows towards 0.
+    // For 0.5 < x < 700 (T below ~35,000 K at 830 nm) 1 − e^(−x) is formed without cancellation
+    // from the same exponential, one transcendental call instead of two, and e^(−x) and K are
+    // normal doubles (fast_k_); elsewhere expm1 and the exponent of the quotient keep it exact.
+    if (fast_k_ && x > 0.5 && x < 700) {
+      const double t = std::exp(-x);
+      return float(scale_ * k_ * t / (l5 * (1.0 - t)));
+    }
     return float(scale_ * std::exp(log_k_ - x) / (l5 * -std::expm1(-x)));
   }
 
@@ -136,6 +145,8 @@ class BlackbodySpectrum final : public Spectrum {
   double scale_;
   double peak_nm_ = 0;
   double log_k_ = 0;  // ln(c₁ / N), c₁ in nm units
+  double k_ = 0;      // c₁ / N, when fast_k_
+  bool fast_k_ = false;
   float max_value_ = 0;
 };
 

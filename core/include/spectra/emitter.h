@@ -41,6 +41,10 @@ class Emitter {
   // Solid-angle density of sample() producing the direction towards `on_light` (area lights)
   // or the direction `d` (environment lights, `on_light` unused).
   virtual float pdf(Vec3 ref, const SurfaceInteraction* on_light, Vec3 d) const = 0;
+  // The radiance the emitter sends wherever it emits at all, when that is one spectrum (a uniform
+  // area light, a constant sky): the points of a one-pass sweep evaluate it once per path. None
+  // when it varies over the emitter.
+  virtual std::optional<SampledSpectrum> uniform_radiance(const SampledWavelengths& /*w*/) const { return std::nullopt; }
   virtual std::string to_string() const = 0;
 };
 

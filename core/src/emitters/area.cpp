@@ -38,6 +38,10 @@ class AreaEmitter final : public Emitter {
     return on_light ? shape_->pdf_direction(ref, *on_light) : 0.0f;
   }
 
+  std::optional<SampledSpectrum> uniform_radiance(const SampledWavelengths& w) const override {
+    return radiance_->sample(w);
+  }
+
   std::string to_string() const override { return "area(radiance=" + radiance_->to_string() + ")"; }
 
  private:

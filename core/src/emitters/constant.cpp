@@ -32,6 +32,10 @@ class ConstantEmitter final : public Emitter {
     return warp::square_to_uniform_sphere_pdf();
   }
 
+  std::optional<SampledSpectrum> uniform_radiance(const SampledWavelengths& w) const override {
+    return radiance_->sample(w);
+  }
+
   std::string to_string() const override { return "constant(radiance=" + radiance_->to_string() + ")"; }
 
  private:

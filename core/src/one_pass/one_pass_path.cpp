@@ -218,10 +218,30 @@ class OnePassPathIntegrator final : public OnePassIntegrator {
     bool pending = false;
   };
 
-  // Scratch space of one path's vertex, kept between vertices to avoid allocations.
+  // Scratch space of one path, kept between its vertices to avoid allocations and repeated work.
   struct Scratch {
     Weights bsdf_weight, light_f;
     std::vector<SampledSpectrum> light_radiance;
+    // Emitter e's uniform radiance at point k (Emitter::uniform_radiance) at the path's
+    // wavelengths, computed when first needed: a path keeps its wavelengths (terminating the
+    // secondary ones changes their pdfs, not where they are).
+    std::vector<SampledSpectrum> radiance;
+    std::vector<signed char> radiance_known;  // 0 not yet, 1 known, -1 not uniform
+
+    void start_path(const SweepPoints& points, const Scene& scene) {
+      radiance_known.assign(scene.emitters().size() * size_t(points.count()), 0);
+      radiance.resize(radiance_known.size());
+    }
+    const SampledSpectrum* uniform_radiance(const SweepPoints& points, int e, int k, const SampledWavelengths& w) {
+      const size_t i = size_t(e) * size_t(points.count()) + size_t(k);
+      if (radiance_known.size() <= i) return nullptr;
+      if (radiance_known[i] == 0) {
+        const auto r = points.emitter(k, e).uniform_radiance(w);
+        radiance_known[i] = r ? 1 : -1;
+        if (r) radiance[i] = *r;
+      }
+      return radiance_known[i] > 0 ? &radiance[i] : nullptr;
+    }
   };
 
   // PathIntegrator::shade for every point: adds what the vertex sees to each L_k, prepares the
@@ -255,8 +275,17 @@ class OnePassPathIntegrator final : public OnePassIntegrator {
       const Emitter& emitter = *si->shape->emitter;
       float weight = 1.0f;
       if (!p.prev_delta) weight = power_heuristic(p.prev_bsdf_pdf, emitter.pdf(p.prev_p, &*si, p.ray.d) * choice_pdf);
-      add_emission(p, n, points.shape_emitter_varies(shape),
-                   [&](int k) { return points.shape_emitter(k, shape).eval_surface(*si, -p.ray.d, w); }, weight, L);
+      // Point 0's value says whether the surface emits this way at all (the side); where every
+      // point's emitter is uniform, the others take their cached radiance.
+      const SampledSpectrum Le0 = emitter.eval_surface(*si, -p.ray.d, w);
+      const int e = points.shape_emitter_varies(shape) ? points.emitter_index(&emitter) : -1;
+      add_emission(p, n, e >= 0,
+                   [&](int k) {
+                     if (k == 0 || Le0.is_black()) return Le0;
+                     if (const SampledSpectrum* r = scratch.uniform_radiance(points, e, k, w)) return *r;
+                     return points.shape_emitter(k, shape).eval_surface(*si, -p.ray.d, w);
+                   },
+                   weight, L);
     }
 
     if (p.depth >= max_depth_ || !si->shape->bsdf) return false;
@@ -311,8 +340,12 @@ class OnePassPathIntegrator final : public OnePassIntegrator {
       for (int k = 0; k < n; ++k) {
         SampledSpectrum radiance = ls->sample.radiance;
         if (emitter_varies && k > 0) {
-          const auto s = points.emitter(k, e).sample(si->p, u_light, w);
-          radiance = s ? s->radiance : SampledSpectrum(0.0f);
+          if (const SampledSpectrum* r = scratch.uniform_radiance(points, e, k, w)) {
+            radiance = *r;
+          } else {
+            const auto s = points.emitter(k, e).sample(si->p, u_light, w);
+            radiance = s ? s->radiance : SampledSpectrum(0.0f);
+          }
         }
         scratch.light_radiance[size_t(k)] = radiance;
       }
@@ -338,6 +371,7 @@ class OnePassPathIntegrator final : public OnePassIntegrator {
              PathStats& stats, SampledSpectrum* L) const {
     const int n = points.count();
     Scratch scratch;
+    scratch.start_path(points, scene);
     PendingLight light;
     for (bool alive = true; alive;) {
       const auto si = scene.intersect(p.ray);
@@ -367,6 +401,7 @@ class OnePassPathIntegrator final : public OnePassIntegrator {
       p[i].prev_p = camera_rays[i].o;
       p[i].beta = beta.data() + size_t(i) * n;
       p[i].varied = &varied[i];
+      scratch[i].start_path(points, scene);
       for (int k = 0; k < n; ++k) L[size_t(i) * n + k] = SampledSpectrum(0.0f);
     }
     trace_packet(
