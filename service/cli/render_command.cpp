@@ -1,13 +1,13 @@
 #include <chrono>
 #include <cstdio>
 #include <map>
-#include <sstream>
 #include <thread>
 
 #include "cli_args.h"
 #include "commands.h"
 #include "output_file.h"
 #include "progress_bar.h"
+#include "server/render_record.h"
 #include "spectra/film.h"
 #include "spectra/image.h"
 #include "spectra/render.h"
@@ -18,31 +18,14 @@ namespace spectra::cli {
 
 namespace {
 
-std::string json_escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\', out += c;
-    else if (static_cast<unsigned char>(c) < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", c);
-      out += buf;
-    } else out += c;
-  }
-  return out;
-}
-
 // The `spectra` EXR header attribute: the scene parameters and the render statistics.
 std::string stats_json(const std::string& scene_path, const SceneDescription& desc,
                        const RenderResult& r, uint32_t spp) {
-  std::ostringstream os;
-  os << "{\"scene\":\"" << json_escape(scene_path) << "\",\"parameters\":{";
-  for (size_t i = 0; i < desc.parameters.size(); ++i)
-    os << (i ? "," : "") << "\"" << json_escape(desc.parameters[i].first) << "\":\""
-       << json_escape(desc.parameters[i].second) << "\"";
-  os << "},\"spp\":" << spp << ",\"seconds\":" << r.stats.seconds << ",\"samples\":" << r.stats.samples
-     << ",\"rays\":" << r.stats.rays << ",\"invalid_samples\":" << r.stats.invalid_samples
-     << ",\"secondary_terminated\":" << r.stats.secondary_terminated << "}";
-  return os.str();
+  nlohmann::ordered_json record;
+  record["scene"] = scene_path;
+  service::add_render_counts(record, desc.parameters, spp, r.stats);
+  record["seconds"] = r.stats.seconds;
+  return service::render_record_text(record);
 }
 
 std::string replace_extension(const std::string& path, const std::string& ext) {

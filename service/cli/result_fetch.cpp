@@ -1,37 +1,14 @@
 #include "result_fetch.h"
 
-#include <openssl/evp.h>
-
 #include <chrono>
 #include <cstdio>
 #include <thread>
 
+#include "server/sha256.h"
+
 namespace spectra::cli {
 
 namespace v1 = spectra::v1;
-
-struct Sha256::Ctx {
-  EVP_MD_CTX* md = EVP_MD_CTX_new();
-  ~Ctx() { EVP_MD_CTX_free(md); }
-};
-
-Sha256::Sha256() : ctx_(std::make_unique<Ctx>()) {
-  if (!ctx_->md || !EVP_DigestInit_ex(ctx_->md, EVP_sha256(), nullptr))
-    throw std::runtime_error("OpenSSL: cannot start a SHA-256");
-}
-Sha256::~Sha256() = default;
-
-void Sha256::update(const std::string& bytes) { EVP_DigestUpdate(ctx_->md, bytes.data(), bytes.size()); }
-
-std::string Sha256::hex() {
-  unsigned char md[EVP_MAX_MD_SIZE];
-  unsigned int len = 0;
-  EVP_DigestFinal_ex(ctx_->md, md, &len);
-  std::string out;
-  char b[3];
-  for (unsigned i = 0; i < len; ++i) std::snprintf(b, sizeof b, "%02x", md[i]), out += b;
-  return out;
-}
 
 uint64_t fetch_result(v1::RenderService::StubInterface& stub,
                       const std::function<std::unique_ptr<grpc::ClientContext>()>& context,
@@ -39,7 +16,7 @@ uint64_t fetch_result(v1::RenderService::StubInterface& stub,
                       const std::function<void(const std::string&)>& sink,
                       const FetchOptions& options) {
   const std::string what = "GetResult of " + expected.name();
-  Sha256 sha;
+  service::Sha256 sha;
   uint64_t received = 0;
   int retries = 0;
   while (true) {

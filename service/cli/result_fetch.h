@@ -35,21 +35,6 @@ struct FetchOptions {
   const std::atomic<bool>* interrupted = nullptr;  // checked per chunk; throws when set
 };
 
-// Lower-case hex SHA-256 (OpenSSL EVP), incremental.
-class Sha256 {
- public:
-  Sha256();
-  ~Sha256();
-  Sha256(const Sha256&) = delete;
-  Sha256& operator=(const Sha256&) = delete;
-  void update(const std::string& bytes);
-  std::string hex();  // once
-
- private:
-  struct Ctx;
-  std::unique_ptr<Ctx> ctx_;
-};
-
 // Streams file `expected.kind()` of `point` into `sink`, chunk by chunk in order. `context`
 // makes the context of each call (credentials, deadline). Returns the bytes received.
 uint64_t fetch_result(spectra::v1::RenderService::StubInterface& stub,

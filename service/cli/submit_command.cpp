@@ -15,35 +15,35 @@
 // server's message is printed); 1 when the server cannot be reached, the job fails or is
 // cancelled, or a result does not arrive intact. A SIGINT or SIGTERM cancels the job (CancelJob)
 // and exits 1.
-#include <grpcpp/generic/generic_stub.h>
 #include <grpcpp/grpcpp.h>
 #include <signal.h>
 
 #include <unistd.h>
 
 #include <atomic>
-#include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <functional>
-#include <future>
 #include <map>
 #include <memory>
 #include <optional>
-#include <sstream>
 #include <thread>
 
 #include "cli_args.h"
 #include "commands.h"
 #include "contact_sheet.h"
+#include "grpc/health/v1/health.grpc.pb.h"
 #include "manifest.h"
 #include "progress_bar.h"
 #include "result_fetch.h"
 #include "scene_assets.h"
 #include "spectra/v1/render.grpc.pb.h"
+#include "server/text_file.h"
 #include "submit_sweep.h"
+#include "sweep_request.h"
+#include "sweep_summary.h"
 
 namespace spectra::cli {
 
@@ -57,15 +57,9 @@ constexpr int kMaxRetries = 5;           // per stream, for transient UNAVAILABL
 constexpr size_t kAssetSweepSets = 64;   // parameter sets tried when collecting assets
 constexpr double kConnectSeconds = 5;    // to reach the server and hear it is serving
 
-struct Options {
-  std::string server, scene, out_dir, token_file, tls_ca, label;
-  std::string root;  // --root: the folder uploaded files are named relative to; "": the scene's
-  std::vector<SweepArg> sweep;
-  bool zip = false;
-  uint32_t spp = 0;
-  std::optional<uint64_t> seed;
+struct Options : SweepRequest {
+  std::string server, out_dir, token_file, tls_ca, label;
   double timeout_s = 0;  // 0: none
-  double exposure = 0;
 };
 
 // Exit code 2 with the message (the server's, or ours).
@@ -80,55 +74,29 @@ struct Failure : std::runtime_error {
 std::atomic<bool> g_interrupted{false};
 void on_signal(int) { g_interrupted = true; }
 
-std::string read_file(const std::string& path, const std::string& what) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw BadInput("cannot read " + what + " '" + path + "'");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-std::string trim(std::string s) {
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.pop_back();
-  size_t i = 0;
-  while (i < s.size() && std::isspace(static_cast<unsigned char>(s[i]))) ++i;
-  return s.substr(i);
-}
-
 Options parse_options(int argc, char** argv) {
   ArgReader args(argc, argv, 2);
   Options o;
   while (!args.done()) {
     const std::string a = args.next();
+    if (read_sweep_request_arg(a, args, o)) continue;
     if (a == "--server") o.server = args.value_of(a);
-    else if (a == "--sweep") o.sweep.push_back(parse_sweep_arg(args.value_of(a)));
-    else if (a == "--zip") o.zip = true;
-    else if (a == "--spp") o.spp = uint32_t(parse_integer(a, args.value_of(a), 1, 1 << 24));
-    else if (a == "--seed") o.seed = uint64_t(parse_integer(a, args.value_of(a), 0, (1LL << 62)));
     else if (a == "--timeout") o.timeout_s = parse_number(a, args.value_of(a), 0.001, 1e7);
-    else if (a == "--exposure") o.exposure = parse_number(a, args.value_of(a), -64, 64);
     else if (a == "--token-file") o.token_file = args.value_of(a);
     else if (a == "--tls-ca") o.tls_ca = args.value_of(a);
     else if (a == "--label") o.label = args.value_of(a);
-    else if (a == "--root") o.root = args.value_of(a);
     else if (a == "-o" || a == "--output") o.out_dir = args.value_of(a);
-    else if (!a.empty() && a[0] == '-') throw UsageError("unknown option '" + a + "'");
-    else if (o.scene.empty()) o.scene = a;
-    else throw UsageError("more than one scene given ('" + o.scene + "', '" + a + "')");
+    else throw UsageError("unknown option '" + a + "'");
   }
   if (o.server.empty()) throw UsageError("no server given (--server HOST:PORT)");
-  if (o.scene.empty()) throw UsageError("no scene file given");
+  check_sweep_request(o);
   if (o.out_dir.empty()) throw UsageError("no output folder given (-o DIR)");
-  for (size_t i = 0; i < o.sweep.size(); ++i)
-    for (size_t j = 0; j < i; ++j)
-      if (o.sweep[i].parameter == o.sweep[j].parameter)
-        throw UsageError("--sweep names '" + o.sweep[i].parameter + "' twice");
   return o;
 }
 
 v1::SubmitSweepRequest build_request(const Options& o) {
   v1::SubmitSweepRequest r;
-  r.set_scene_xml(read_file(o.scene, "scene file"));
+  r.set_scene_xml(service::read_whole_file(o.scene, "scene file"));
   r.set_label(o.label.empty() ? fs::path(o.scene).filename().string() : o.label);
   SceneAssets assets;
   try {
@@ -143,15 +111,10 @@ v1::SubmitSweepRequest build_request(const Options& o) {
   for (const SceneAsset& f : assets.files) {
     v1::Asset* a = r.add_assets();
     a->set_name(f.name);
-    a->set_data(read_file(f.path, "scene asset"));
+    a->set_data(service::read_whole_file(f.path, "scene asset"));
   }
   *r.mutable_sweep() = sweep_message(o.sweep, o.zip);
-  v1::RenderSettings* settings = r.mutable_settings();
-  settings->set_spp(o.spp);
-  if (o.seed) settings->set_seed(*o.seed);
-  settings->add_outputs(v1::RGB_EXR);
-  settings->add_outputs(v1::PNG_PREVIEW);
-  settings->set_exposure_stops(float(o.exposure));
+  *r.mutable_settings() = render_settings(o);
   return r;
 }
 
@@ -187,11 +150,11 @@ class Client {
     std::shared_ptr<grpc::ChannelCredentials> creds = grpc::InsecureChannelCredentials();
     if (!o.tls_ca.empty()) {
       grpc::SslCredentialsOptions ssl;
-      ssl.pem_root_certs = read_file(o.tls_ca, "TLS CA certificate");
+      ssl.pem_root_certs = service::read_whole_file(o.tls_ca, "TLS CA certificate");
       creds = grpc::SslCredentials(ssl);
     }
     if (!o.token_file.empty()) {
-      token_ = trim(read_file(o.token_file, "token file"));
+      token_ = service::trim_space(service::read_whole_file(o.token_file, "token file"));
       if (token_.empty()) throw BadInput("the token file '" + o.token_file + "' is empty");
     }
     grpc::ChannelArguments args;
@@ -203,35 +166,26 @@ class Client {
   }
 
   // Waits for a connection, then asks the standard health service (grpc.health.v1.Health/Check
-  // for the whole server) whether it is SERVING. The health messages are tiny, so they are
-  // encoded by hand instead of compiling health.proto: the request for service "" is empty and
-  // the response's field 1 (status) is the varint 1 for SERVING, i.e. the bytes 08 01.
+  // for the whole server) whether it is SERVING.
   void connect() {
     const auto deadline = Clock::now() + std::chrono::milliseconds(int(kConnectSeconds * 1000));
     if (!channel_->WaitForConnected(deadline))
       throw Failure("cannot reach the server at " + o_.server + " within " +
                     std::to_string(int(kConnectSeconds)) + " s; is `spectra serve` running there?");
-    grpc::GenericStub generic(channel_);
+    const auto health = grpc::health::v1::Health::NewStub(channel_);
     auto ctx = context(kConnectSeconds);
-    grpc::Slice empty("", 0);  // a ByteBuffer without a slice is not a message at all
-    const grpc::ByteBuffer request(&empty, 1);
-    grpc::ByteBuffer response;
-    std::promise<grpc::Status> done;
-    generic.UnaryCall(ctx.get(), "/grpc.health.v1.Health/Check", grpc::StubOptions(), &request,
-                      &response, [&done](grpc::Status s) { done.set_value(std::move(s)); });
-    const grpc::Status s = done.get_future().get();
+    grpc::health::v1::HealthCheckRequest request;  // service "": the whole server
+    grpc::health::v1::HealthCheckResponse response;
+    const grpc::Status s = health->Check(ctx.get(), request, &response);
     if (!s.ok()) {
       // A server that checks bearer tokens in an interceptor can only cancel a health call
       // without one; SubmitSweep then names the problem (UNAUTHENTICATED, exit 2).
       if (s.error_code() == grpc::StatusCode::CANCELLED) return;
       throw_status(s, "health check", o_);
     }
-    std::vector<grpc::Slice> slices;
-    std::string bytes;
-    if (response.Dump(&slices).ok())
-      for (const grpc::Slice& sl : slices) bytes.append(reinterpret_cast<const char*>(sl.begin()), sl.size());
-    if (bytes != std::string("\x08\x01", 2))
-      throw Failure("the server at " + o_.server + " is not serving (health check)");
+    if (response.status() != grpc::health::v1::HealthCheckResponse::SERVING)
+      throw Failure("the server at " + o_.server + " is not serving (health check: " +
+                    grpc::health::v1::HealthCheckResponse::ServingStatus_Name(response.status()) + ")");
   }
 
   // A context with the token and the remaining --timeout (or `default_s` when there is none, or
@@ -465,13 +419,7 @@ int run(const Options& o) {
       }
     }
   }
-  if (!tiles.empty()) {
-    const ContactSheet sheet = make_contact_sheet(tiles);
-    for (const std::string& w : sheet.warnings) std::fprintf(stderr, "spectra submit: warning: %s\n", w.c_str());
-    write_png_rgb8((fs::path(o.out_dir) / "contact_sheet.png").string(), sheet.image);
-    manifest.contact_sheet = "contact_sheet.png";
-  }
-  write_manifest((fs::path(o.out_dir) / "manifest.json").string(), manifest);
+  write_sweep_summary(o.out_dir, manifest, tiles, "spectra submit");
 
   double seconds = 0;
   for (const ManifestPoint& p : manifest.points) seconds += p.seconds;
@@ -500,6 +448,9 @@ int submit_command(int argc, char** argv) {
   } catch (const Failure& e) {
     std::fprintf(stderr, "spectra submit: %s\n", e.what());
     return 1;
+  } catch (const service::FileReadError& e) {
+    std::fprintf(stderr, "spectra submit: %s\n", e.what());
+    return 2;
   } catch (const fs::filesystem_error& e) {
     std::fprintf(stderr, "spectra submit: %s\n", e.what());
     return 1;

@@ -1,9 +1,12 @@
 #include "submit_sweep.h"
 
+#include <algorithm>
 #include <cmath>
-#include <charconv>
+#include <cstdint>
 
 #include "cli_args.h"
+#include "server/service_error.h"
+#include "server/sweep.h"
 
 namespace spectra::cli {
 
@@ -18,13 +21,6 @@ std::vector<std::string> split(const std::string& s, char sep) {
       start = i + 1;
     }
   return parts;
-}
-
-// The shortest text that reads back as `v` ("2500", "0.1", "1e+20").
-std::string shortest_decimal(double v) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
 }
 
 }  // namespace
@@ -58,19 +54,12 @@ SweepArg parse_sweep_arg(const std::string& text) {
 }
 
 std::vector<std::string> sweep_values(const SweepArg& arg, size_t limit) {
-  if (!arg.is_range) {
-    if (arg.values.size() > limit) return {};
-    return arg.values;
+  try {
+    return service::sweep_axis_values(sweep_message({arg}, false).axes(0), 0,
+                                      uint32_t(std::min<size_t>(limit, UINT32_MAX)));
+  } catch (const service::ServiceError&) {
+    return {};  // the server refuses the sweep and says why
   }
-  if (arg.start == arg.stop) return {shortest_decimal(arg.start)};
-  if (arg.step == 0 || (arg.stop - arg.start) * arg.step < 0) return {};
-  const double steps = (arg.stop - arg.start) / arg.step;
-  if (!(steps < double(limit))) return {};
-  // Includes `stop` when it is within 1e-9 of a step of a grid value (spectra.v1.Range).
-  const size_t n = size_t(std::floor(steps + 1e-9)) + 1;
-  std::vector<std::string> values;
-  for (size_t i = 0; i < n; ++i) values.push_back(shortest_decimal(arg.start + double(i) * arg.step));
-  return values;
 }
 
 std::vector<std::map<std::string, std::string>> asset_override_sets(

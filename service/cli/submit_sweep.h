@@ -22,9 +22,9 @@ struct SweepArg {
 // are not finite numbers.
 SweepArg parse_sweep_arg(const std::string& text);
 
-// The values of `arg` as text, as the server will substitute them; a range is expanded locally
-// (shortest round-tripping decimal of each value). Empty when a range is invalid (zero step,
-// wrong direction) or would exceed `limit` values: the server then reports it.
+// The values of `arg` as text, as the server will substitute them (the server's own expansion,
+// server/sweep.h). Empty when the axis is invalid (zero step, wrong direction, a non-finite
+// value) or would exceed `limit` values: the server then reports it.
 std::vector<std::string> sweep_values(const SweepArg& arg, size_t limit);
 
 // Parameter overrides under which to look for the files a scene references: the first value of

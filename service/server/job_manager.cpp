@@ -8,17 +8,15 @@
 #include <cstdio>
 #include <filesystem>
 #include <random>
-#include <sstream>
 
+#include "server/point_render.h"
 #include "server/release_memory.h"
+#include "server/render_record.h"
 #include "server/scene_request.h"
 #include "server/service_error.h"
 #include "server/sweep.h"
-#include "spectra/film.h"
-#include "spectra/image.h"
-#include "spectra/render.h"
+#include "server/sweep_validation.h"
 #include "spectra/scene.h"
-#include "spectra/scene_builder.h"
 #include "spectra/scene_description.h"
 
 namespace fs = std::filesystem;
@@ -29,6 +27,17 @@ namespace spectra::service {
 struct JobManager::Pool {
   explicit Pool(int threads) : arena(threads > 0 ? threads : tbb::task_arena::automatic) {}
   tbb::task_arena arena;
+};
+
+// Where a job is in its life, changed only under the manager's mutex. A job ends once, when its
+// final JobEvent (done) is recorded; a job cancelled or stopped while a runner renders one of
+// its points ends at once, and the runner lets go of the point later.
+enum class JobPhase {
+  Queued,             // accepted; no point has started
+  BetweenPoints,      // started; a runner may take its next point
+  RenderingPoint,     // a runner holds one of its points
+  EndedWhileRunning,  // ended, and a runner still holds a point: it discards what it makes
+  Ended,              // ended; nothing of it runs, its scene and uploads are gone
 };
 
 struct JobManager::Job {
@@ -43,19 +52,19 @@ struct JobManager::Job {
   uint64_t next_sequence = 1;
   int last_logged_quarter = -1;
 
+  JobPhase phase = JobPhase::Queued;
+  bool ended() const { return phase == JobPhase::EndedWhileRunning || phase == JobPhase::Ended; }
+  bool holds_point() const { return phase == JobPhase::RenderingPoint || phase == JobPhase::EndedWhileRunning; }
+  bool restored = false;  // loaded from the ResultStore after a restart: its events are not logged
+
   uint32_t next_point = 0;
   uint32_t points_failed = 0;
-  bool busy = false;  // a runner has its current point
-  bool ended = false;
-  bool restored = false;  // loaded from the ResultStore after a restart
   std::string first_failure;
   CancelToken cancel;
   std::atomic<bool> budget_exceeded{false};
-  std::unique_ptr<Scene> scene;  // the previous point's scene, for reuse
-  bool scene_from_validation = false;  // `scene` is the one submit() built, not a point's
+  SceneReuse scenes;  // the previous point's scene
 
   Clock::time_point started;
-  bool has_started = false;
   double point_seconds_sum = 0;
   int points_timed = 0;
   Clock::time_point point_started;
@@ -85,24 +94,6 @@ std::string point_name(uint32_t index, const char* ext) {
   return buf;
 }
 
-std::string json_escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\', out += c;
-    else if (static_cast<unsigned char>(c) < 0x20) out += ' ';
-    else out += c;
-  }
-  return out;
-}
-
-std::vector<v1::OutputKind> output_kinds(const v1::RenderSettings& s) {
-  std::vector<v1::OutputKind> kinds;
-  for (int k : s.outputs())
-    if (k != v1::OUTPUT_KIND_UNSPECIFIED) kinds.push_back(v1::OutputKind(k));
-  if (kinds.empty()) kinds.push_back(v1::RGB_EXR);
-  return kinds;
-}
-
 }  // namespace
 
 JobManager::JobManager(JobManagerOptions options)
@@ -114,8 +105,8 @@ JobManager::JobManager(JobManagerOptions options)
     auto job = std::make_unique<Job>();
     job->id = info.job_id();
     job->info = std::move(info);
-    job->ended = true;
-    job->restored = true;  // its events are not news: not logged
+    job->phase = JobPhase::Ended;
+    job->restored = true;
     store_.remove_leftovers(job->id);  // of a server that stopped before the job ended
     for (const v1::PointFinished& p : job->info.points()) {
       v1::JobEvent e;
@@ -167,7 +158,7 @@ v1::SubmitSweepResponse JobManager::submit(const v1::SubmitSweepRequest& request
 
   auto job = std::make_unique<Job>();
   job->id = new_job_id();
-  std::unique_ptr<Scene> validated_scene;
+  SceneReuse validated_scene;
   store_.create_job(job->id);
   try {
     for (const v1::Asset& a : request.assets()) store_.write_upload(job->id, a.name(), a.data());
@@ -191,33 +182,16 @@ v1::SubmitSweepResponse JobManager::submit(const v1::SubmitSweepRequest& request
       if (client_gone && client_gone())
         throw ServiceError(grpc::StatusCode::DEADLINE_EXCEEDED, "the client went away during validation");
     };
-    std::unique_ptr<Scene>& scene = validated_scene;
     pool_->arena.execute([&] {
-      for (size_t i = 0; i < points.size(); ++i) {
-        stop_if_unwanted();
-        try {
-          SceneDescription desc = load_point_description(job->scene_path, job->sandbox_dir, points[i],
-                                                         request.settings(), limits.input);
-          stop_if_unwanted();
-          if (scene && scene->geometry_key == geometry_key(desc)) rebuild_materials(*scene, desc);
-          else scene.reset(), scene = build_scene(desc);
-          check_scene_limits(*scene, request.settings(), limits);
-          ++points_validated;
-        } catch (const SceneError& e) {
-          std::string where = points.size() > 1 ? " (sweep point " + std::to_string(i) + ": " +
-                                                      describe_point(points[i]) + ")"
-                                                : "";
-          throw scene_refusal(relative_message(*job, e.what()) + where);
-        } catch (const std::invalid_argument& e) {
-          throw invalid_argument(relative_message(*job, e.what()));
-        }
-      }
+      validate_sweep_points(validated_scene, job->scene_path, job->sandbox_dir, points, request.settings(), limits,
+                            [&](size_t done) { points_validated = done, stop_if_unwanted(); },
+                            [&](const std::string& m) { return relative_message(*job, m); });
     });
     // The last build may have outlived the client's deadline: a client that gave up gets no job.
     stop_if_unwanted();
   } catch (...) {
     store_.remove_job(job->id);
-    validated_scene.reset();
+    validated_scene.release();
     release_freed_memory();  // what validating a refused request took, from every thread's arena
     throw;
   }
@@ -249,10 +223,8 @@ v1::SubmitSweepResponse JobManager::submit(const v1::SubmitSweepRequest& request
   // agrees (always for a single point, and for sweeps of materials and emitters), so it is not
   // built twice. Kept only when a runner will take the job at once: a queue of built scenes
   // would hold their memory while they wait.
-  if (active_.size() < runners_.size()) {
-    j.scene = std::move(validated_scene);
-    j.scene_from_validation = true;
-  }  // else it is freed on return, after the lock
+  if (active_.size() < runners_.size()) j.scenes.adopt_validated(std::move(validated_scene));
+  // else it is freed on return, after the lock
   v1::JobEvent queued;
   queued.mutable_queued()->set_points(j.info.points_total());
   queued.mutable_queued()->set_position(uint32_t(active_.size()));
@@ -286,7 +258,8 @@ JobManager::Job* JobManager::pick_job_locked() {
   const size_t n = active_.size();
   for (size_t k = 0; k < n; ++k) {
     Job* job = active_[(round_robin_ + k) % n];
-    if (job->busy || job->ended || job->next_point >= job->points.size()) continue;
+    const bool can_start = job->phase == JobPhase::Queued || job->phase == JobPhase::BetweenPoints;
+    if (!can_start || job->next_point >= job->points.size()) continue;
     round_robin_ = (round_robin_ + k + 1) % n;
     return job;
   }
@@ -299,8 +272,8 @@ void JobManager::runner_loop() {
     Job* job = nullptr;
     work_cv_.wait(lock, [&] { return stopping_ || (job = pick_job_locked()) != nullptr; });
     if (stopping_) return;
-    if (!job->has_started) {
-      job->has_started = true;
+    if (job->phase == JobPhase::Queued) {
+      job->phase = JobPhase::BetweenPoints;
       job->started = Clock::now();
       job->info.set_state(v1::RUNNING);
       if (const std::string problem = manifest_problem(*job); !problem.empty()) {
@@ -314,7 +287,7 @@ void JobManager::runner_loop() {
       continue;
     }
     const uint32_t index = job->next_point++;
-    job->busy = true;
+    job->phase = JobPhase::RenderingPoint;
     job->point_started = Clock::now();
     job->point_fraction = 0;
     job->last_logged_quarter = -1;
@@ -330,157 +303,83 @@ void JobManager::runner_loop() {
     const Outcome outcome = run_point(*job, index, finished, reason);
     lock.lock();
 
-    job->busy = false;
-    if (job->ended) {
-      // Ended while this point ran, and recorded as such. A point that finished all the same is
-      // kept if the server is stopping (its job is INTERRUPTED, and finished results are never
-      // lost); after a cancel, what it made is not wanted.
-      const bool kept = stopping_ && outcome == Outcome::Finished && record_point_locked(*job, finished).empty();
-      if (!kept)
-        for (const v1::ResultFile& f : finished.files()) {
-          std::error_code ec;
-          fs::remove(store_.file_path(job->id, f.name()), ec);
-        }
-      job->scene.reset();
-      store_.remove_upload(job->id);
-      work_cv_.notify_all();
-      continue;
-    }
-    std::string unrecorded;  // why a finished point could not be recorded in the manifest
-    if (outcome == Outcome::Finished) unrecorded = record_point_locked(*job, finished);
-    if (outcome == Outcome::Finished && unrecorded.empty()) {
-      job->point_seconds_sum += finished.seconds();
-      ++job->points_timed;
-      v1::JobEvent e;
-      *e.mutable_point_finished() = finished;
-      emit_locked(*job, std::move(e));
-    } else if (!unrecorded.empty()) {
-      // The disk refuses the manifest (full, or over a file size limit): the points after this
-      // one would fare no better, so the job fails now, naming the reason.
-      ++job->points_failed;
-      reason = "its result could not be recorded: " + unrecorded;
-      if (job->first_failure.empty()) job->first_failure = "point " + std::to_string(index) + ": " + reason;
-      v1::JobEvent e;
-      e.mutable_failed()->set_point(int32_t(index));
-      e.mutable_failed()->set_reason(reason);
-      emit_locked(*job, std::move(e));
-    } else if (outcome == Outcome::Failed) {
-      ++job->points_failed;
-      if (job->first_failure.empty()) job->first_failure = "point " + std::to_string(index) + ": " + reason;
-      v1::JobEvent e;
-      e.mutable_failed()->set_point(int32_t(index));
-      e.mutable_failed()->set_reason(reason);
-      emit_locked(*job, std::move(e));
-    }
-    if (stopping_) return;  // stop() has recorded every job
-    if (!unrecorded.empty()) {
-      finish_job_locked(*job, v1::FAILED, "point " + std::to_string(index) + ": " + reason);
-    } else if (outcome == Outcome::Cancelled) {
-      if (job->budget_exceeded)
-        finish_job_locked(*job, v1::FAILED, "time budget of " + format_sweep_value(budget) + " s exceeded");
-      else
-        finish_job_locked(*job, v1::CANCELLED, "cancelled");
-    } else if (job->next_point >= job->points.size()) {
-      if (job->points_failed == 0) finish_job_locked(*job, v1::SUCCEEDED, "");
-      else
-        finish_job_locked(*job, v1::FAILED, std::to_string(job->points_failed) + " of " +
-                                                std::to_string(job->points.size()) +
-                                                " points failed; first: " + job->first_failure);
-    }
+    settle_point_locked(*job, index, outcome, finished, reason);
     work_cv_.notify_all();
   }
+}
+
+void JobManager::settle_point_locked(Job& job, uint32_t index, Outcome outcome,
+                                     const v1::PointFinished& finished, std::string reason) {
+  if (job.phase == JobPhase::EndedWhileRunning) {
+    // Ended while this point ran, and recorded as such. A point that finished all the same is
+    // kept if the server is stopping (its job is INTERRUPTED, and finished results are never
+    // lost); after a cancel, what it made is not wanted.
+    const bool kept = stopping_ && outcome == Outcome::Finished && record_point_locked(job, finished).empty();
+    if (!kept) remove_point_files(job, finished);
+    release_job_locked(job);
+    return;
+  }
+  job.phase = JobPhase::BetweenPoints;
+  std::string unrecorded;  // why a finished point could not be recorded in the manifest
+  if (outcome == Outcome::Finished) unrecorded = record_point_locked(job, finished);
+  if (outcome == Outcome::Finished && unrecorded.empty()) {
+    job.point_seconds_sum += finished.seconds();
+    ++job.points_timed;
+    v1::JobEvent e;
+    *e.mutable_point_finished() = finished;
+    emit_locked(job, std::move(e));
+  } else if (!unrecorded.empty() || outcome == Outcome::Failed) {
+    // A disk that refuses the manifest (full, or over a file size limit) would refuse the
+    // points after this one too: the job fails now, naming the reason.
+    if (!unrecorded.empty()) reason = "its result could not be recorded: " + unrecorded;
+    ++job.points_failed;
+    if (job.first_failure.empty()) job.first_failure = "point " + std::to_string(index) + ": " + reason;
+    v1::JobEvent e;
+    e.mutable_failed()->set_point(int32_t(index));
+    e.mutable_failed()->set_reason(reason);
+    emit_locked(job, std::move(e));
+  }
+  if (stopping_) return;  // stop() has recorded every job
+  const double budget = job.request.settings().time_budget_seconds();
+  if (!unrecorded.empty()) {
+    finish_job_locked(job, v1::FAILED, "point " + std::to_string(index) + ": " + reason);
+  } else if (outcome == Outcome::Cancelled) {
+    if (job.budget_exceeded)
+      finish_job_locked(job, v1::FAILED, "time budget of " + format_sweep_value(budget) + " s exceeded");
+    else
+      finish_job_locked(job, v1::CANCELLED, "cancelled");
+  } else if (job.next_point >= job.points.size()) {
+    if (job.points_failed == 0) finish_job_locked(job, v1::SUCCEEDED, "");
+    else
+      finish_job_locked(job, v1::FAILED, std::to_string(job.points_failed) + " of " +
+                                             std::to_string(job.points.size()) +
+                                             " points failed; first: " + job.first_failure);
+  }
+}
+
+void JobManager::remove_point_files(const Job& job, const v1::PointFinished& finished) {
+  for (const v1::ResultFile& f : finished.files()) {
+    std::error_code ec;
+    fs::remove(store_.file_path(job.id, f.name()), ec);
+  }
+}
+
+void JobManager::release_job_locked(Job& job) {
+  job.phase = JobPhase::Ended;
+  job.scenes.release();
+  store_.remove_upload(job.id);
 }
 
 JobManager::Outcome JobManager::run_point(Job& job, uint32_t index, v1::PointFinished& finished,
                                           std::string& reason) {
   const auto t0 = Clock::now();
-  const v1::RenderSettings& s = job.request.settings();
   finished.set_point(index);
   for (const auto& [name, value] : job.points[index]) (*finished.mutable_parameters())[name] = value;
-  const std::vector<v1::OutputKind> kinds = output_kinds(s);
-  const bool spectral = std::find(kinds.begin(), kinds.end(), v1::SPECTRAL_EXR) != kinds.end();
   try {
-    RenderResult result;
-    bool reused = false, stopped = false;
-    pool_->arena.execute([&] {
-      // A cancel is checked between the load and the build, and the build checks it itself
-      // (before each shape and inside Embree's BVH build: build_scene's token).
-      if ((stopped = job.cancel.cancelled())) return;
-      SceneDescription desc =
-          load_point_description(job.scene_path, job.sandbox_dir, job.points[index], s, options_.limits.input);
-      if ((stopped = job.cancel.cancelled())) return;  // before the BVH build
-      if (job.scene && job.scene->geometry_key == geometry_key(desc)) {
-        rebuild_materials(*job.scene, desc);
-        // Reuse counts from an earlier point (render.proto); validation's scene is not one.
-        reused = !job.scene_from_validation;
-      } else {
-        job.scene.reset();  // free the old BVH before building the next
-        try {
-          job.scene = build_scene(desc, &job.cancel);
-        } catch (const Cancelled&) {
-          stopped = true;
-          return;
-        }
-      }
-      job.scene_from_validation = false;
-      check_scene_limits(*job.scene, s, options_.limits);
-      if ((stopped = job.cancel.cancelled())) return;
-      Scene& scene = *job.scene;
-      if (spectral) {
-        if (scene.film.spectral_bins == 0)
-          scene.film.spectral_bins = s.spectral_bins() ? int(s.spectral_bins()) : 16;
-      } else {
-        scene.film.spectral_bins = 0;  // nobody asked for the spectral image
-      }
-      RenderSettings rs;
-      rs.spp = s.spp();
-      if (s.has_seed()) rs.seed = s.seed();
-      rs.threads = 0;  // the arena this runs in
-      const double budget = s.time_budget_seconds();
-      const auto budget_end = job.started + std::chrono::duration_cast<Clock::duration>(
-                                                std::chrono::duration<double>(budget > 0 ? budget : 0));
-      auto progress = [&](int done, int total) {
-        if (budget > 0 && Clock::now() > budget_end && !job.budget_exceeded.exchange(true))
-          job.cancel.cancel();
-        std::lock_guard<std::mutex> lock(mutex_);
-        if (job.ended) return;  // cancelled: its last event has gone out
-        job.point_fraction = total > 0 ? double(done) / total : 0;
-        v1::JobEvent e;
-        e.mutable_tiles()->set_point(index);
-        e.mutable_tiles()->set_done(uint32_t(done));
-        e.mutable_tiles()->set_total(uint32_t(total));
-        emit_locked(job, std::move(e));
-      };
-      result = render(scene, rs, progress, &job.cancel);
-    });
-    if (stopped || result.stats.cancelled || job.cancel.cancelled()) return Outcome::Cancelled;
-    finished.set_reused_geometry(reused);
-
-    const Scene& scene = *job.scene;
-    std::ostringstream attr;
-    attr << "{\"job\":\"" << job.id << "\",\"point\":" << index << ",\"parameters\":{";
-    bool first = true;
-    for (const auto& [name, value] : job.points[index])
-      attr << (first ? "" : ",") << "\"" << json_escape(name) << "\":\"" << json_escape(value) << "\"",
-          first = false;
-    attr << "},\"spp\":" << (s.spp() ? s.spp() : scene.sampler.sample_count)
-         << ",\"seconds\":" << result.stats.seconds
-         << ",\"samples\":" << result.stats.samples << ",\"invalid_samples\":" << result.stats.invalid_samples
-         << ",\"reused_geometry\":" << (reused ? "true" : "false") << "}";
-    const std::map<std::string, std::string> attributes = {{"spectra", attr.str()}};
-    for (v1::OutputKind kind : kinds) {
-      const char* ext = kind == v1::SPECTRAL_EXR  ? ".spectral.exr"
-                        : kind == v1::PNG_PREVIEW ? ".png"
-                                                  : ".exr";
-      const std::string name = point_name(index, ext);
-      const std::string temp = store_.file_path(job.id, ".partial-" + name);
-      if (kind == v1::RGB_EXR) write_exr(temp, result.image, attributes);
-      else if (kind == v1::PNG_PREVIEW) write_png_preview(temp, result.image, s.exposure_stops());
-      else write_spectral_exr(temp, result.image, result.spectral, scene.film.spectral_bins, attributes);
-      v1::ResultFile* file = finished.add_files();
-      file->set_kind(kind);
-      store_.commit_result(job.id, temp, name, *file);
-    }
+    std::optional<RenderedPoint> point;
+    pool_->arena.execute([&] { point = render_job_point(job, index); });
+    if (!point || job.cancel.cancelled()) return Outcome::Cancelled;
+    write_job_point(job, index, *point, finished);
   } catch (const SceneError& e) {
     reason = scene_refusal(relative_message(job, e.what())).what();
     return Outcome::Failed;
@@ -495,15 +394,54 @@ JobManager::Outcome JobManager::run_point(Job& job, uint32_t index, v1::PointFin
   return Outcome::Finished;
 }
 
-void JobManager::finish_job_locked(Job& job, v1::JobState state, const std::string& message) {
-  if (!job.history.empty() && job.history.back().has_done()) return;  // already recorded
-  job.ended = true;
-  if (!job.busy) {
-    // No point of it runs again; its results are outside the upload folder. A runner that holds
-    // a point still uses both, and lets go of them when it returns.
-    job.scene.reset();
-    store_.remove_upload(job.id);
+std::optional<RenderedPoint> JobManager::render_job_point(Job& job, uint32_t index) {
+  const v1::RenderSettings& s = job.request.settings();
+  const double budget = s.time_budget_seconds();
+  const auto budget_end = job.started + std::chrono::duration_cast<Clock::duration>(
+                                            std::chrono::duration<double>(budget > 0 ? budget : 0));
+  PointHooks hooks;
+  hooks.check_scene = [&](const Scene& scene) { check_scene_limits(scene, s, options_.limits); };
+  hooks.progress = [&](int done, int total) {
+    if (budget > 0 && Clock::now() > budget_end && !job.budget_exceeded.exchange(true)) job.cancel.cancel();
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (job.ended()) return;  // cancelled: its last event has gone out
+    job.point_fraction = total > 0 ? double(done) / total : 0;
+    v1::JobEvent e;
+    e.mutable_tiles()->set_point(index);
+    e.mutable_tiles()->set_done(uint32_t(done));
+    e.mutable_tiles()->set_total(uint32_t(total));
+    emit_locked(job, std::move(e));
+  };
+  return render_point(job.scenes, job.scene_path, job.sandbox_dir, job.points[index], s, options_.limits.input,
+                      &job.cancel, hooks);
+}
+
+void JobManager::write_job_point(Job& job, uint32_t index, const RenderedPoint& point,
+                                 v1::PointFinished& finished) {
+  finished.set_reused_geometry(point.reused_geometry);
+  nlohmann::ordered_json record;
+  record["job"] = job.id;
+  record["point"] = index;
+  add_render_counts(record, job.points[index], point.spp, point.result.stats);
+  record["seconds"] = point.result.stats.seconds;
+  record["reused_geometry"] = point.reused_geometry;
+  const std::string record_text = render_record_text(record);
+  for (v1::OutputKind kind : output_kinds(job.request.settings())) {
+    const std::string name = point_name(index, output_extension(kind));
+    const std::string temp = store_.file_path(job.id, ".partial-" + name);
+    write_point_output(temp, kind, point, job.request.settings(), record_text);
+    v1::ResultFile* file = finished.add_files();
+    file->set_kind(kind);
+    store_.commit_result(job.id, temp, name, *file);
   }
+}
+
+void JobManager::finish_job_locked(Job& job, v1::JobState state, const std::string& message) {
+  if (job.ended()) return;  // already recorded
+  // No point of it runs again; its results are outside the upload folder. A runner that holds
+  // a point still uses both, and lets go of them when it returns.
+  if (job.holds_point()) job.phase = JobPhase::EndedWhileRunning;
+  else release_job_locked(job);
   job.info.set_state(state);
   job.info.set_message(message);
   std::string reason = message;
@@ -562,18 +500,18 @@ std::string JobManager::record_point_locked(Job& job, const v1::PointFinished& f
 // ----------------------------------------------------------------------------------- events
 
 double JobManager::eta_seconds_locked(const Job& job) const {
-  if (job.ended) return 0;
+  if (job.ended()) return 0;
   const size_t total = job.points.size();
   const size_t settled = job.info.points_finished() + job.points_failed;
   double per_point = -1;
   if (job.points_timed > 0) {
     per_point = job.point_seconds_sum / job.points_timed;
-  } else if (job.busy && job.point_fraction > 0) {
+  } else if (job.holds_point() && job.point_fraction > 0) {
     per_point = std::chrono::duration<double>(Clock::now() - job.point_started).count() / job.point_fraction;
   }
   if (per_point < 0) return -1;
   double remaining = double(total - std::min(total, settled));
-  if (job.busy) remaining -= job.point_fraction;
+  if (job.holds_point()) remaining -= job.point_fraction;
   // Jobs share the runners point for point.
   const double share = std::max(1.0, double(active_.size()) / std::max(1, options_.parallel_points));
   return std::max(0.0, remaining * per_point * share);
@@ -604,7 +542,7 @@ bool JobManager::next_events(const std::string& job_id, WatchCursor& cursor, std
   if (it == jobs_.end()) throw ServiceError(grpc::StatusCode::NOT_FOUND, "no job '" + job_id + "'");
   Job& job = *it->second;
   auto done_sent = [&] {
-    return !job.history.empty() && job.history.back().has_done() && cursor.next >= job.history.size();
+    return job.ended() && cursor.next >= job.history.size();  // the done event is the last
   };
   if (done_sent()) return false;
   auto has_news = [&] {
@@ -630,9 +568,7 @@ v1::JobState JobManager::cancel(const std::string& job_id) {
   auto it = jobs_.find(job_id);
   if (it == jobs_.end()) throw ServiceError(grpc::StatusCode::NOT_FOUND, "no job '" + job_id + "'");
   Job& job = *it->second;
-  // Ended but without its final event: cancelled while a point ran, the runner records it.
-  if (job.ended)
-    return job.history.empty() || !job.history.back().has_done() ? v1::CANCELLED : job.info.state();
+  if (job.ended()) return job.info.state();
   job.cancel.cancel();
   // Recorded at once, even while a runner holds a point: its scene may still be loading or
   // building, which the core cannot stop half-way. The runner stops at its next check and

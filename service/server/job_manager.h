@@ -29,10 +29,12 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "server/point_render.h"
 #include "server/result_store.h"
 #include "server/service_limits.h"
 #include "spectra/v1/render.pb.h"
@@ -92,7 +94,17 @@ class JobManager {
 
   void runner_loop();
   Job* pick_job_locked();
+  // Renders and writes one point outside the lock: Finished with `finished` filled, Failed with
+  // the `reason`, or Cancelled.
   Outcome run_point(Job& job, uint32_t index, v1::PointFinished& finished, std::string& reason);
+  std::optional<RenderedPoint> render_job_point(Job& job, uint32_t index);
+  void write_job_point(Job& job, uint32_t index, const RenderedPoint& point, v1::PointFinished& finished);
+  // Records what run_point returned (manifest, events) and ends the job when it is done.
+  void settle_point_locked(Job& job, uint32_t index, Outcome outcome, const v1::PointFinished& finished,
+                           std::string reason);
+  void remove_point_files(const Job& job, const v1::PointFinished& finished);
+  // The job has ended and no runner holds its point: frees its scene and uploads.
+  void release_job_locked(Job& job);
   void finish_job_locked(Job& job, v1::JobState state, const std::string& message);
   void emit_locked(Job& job, v1::JobEvent event);
   double eta_seconds_locked(const Job& job) const;

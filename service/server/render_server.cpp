@@ -7,34 +7,14 @@
 #include <grpcpp/server_builder.h>
 
 #include <climits>
-#include <fstream>
 #include <mutex>
-#include <sstream>
 #include <stdexcept>
 
 #include "server/bearer_token.h"
 #include "server/render_service.h"
+#include "server/text_file.h"
 
 namespace spectra::service {
-
-namespace {
-
-std::string read_file(const std::string& path, const char* what) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::invalid_argument(std::string("cannot read the ") + what + " '" + path + "'");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-std::string trim(std::string s) {
-  const char* ws = " \t\r\n";
-  s.erase(s.find_last_not_of(ws) + 1);
-  s.erase(0, s.find_first_not_of(ws));
-  return s;
-}
-
-}  // namespace
 
 class RenderServer::Impl {
  public:
@@ -47,7 +27,7 @@ class RenderServer::Impl {
 
 RenderServer::RenderServer(ServerOptions options) : options_(std::move(options)) {
   if (!options_.token_file.empty()) {
-    token_ = trim(read_file(options_.token_file, "token file"));
+    token_ = trim_space(read_whole_file(options_.token_file, "token file"));
     if (token_.empty()) throw std::invalid_argument("the token file '" + options_.token_file + "' is empty");
   }
   if (!is_loopback_address(options_.listen) && token_.empty())
@@ -71,7 +51,7 @@ void RenderServer::start() {
   if (!options_.tls_cert.empty()) {
     grpc::SslServerCredentialsOptions ssl;
     ssl.pem_key_cert_pairs.push_back(
-        {read_file(options_.tls_key, "TLS key"), read_file(options_.tls_cert, "TLS certificate")});
+        {read_whole_file(options_.tls_key, "TLS key"), read_whole_file(options_.tls_cert, "TLS certificate")});
     creds = grpc::SslServerCredentials(ssl);
   } else {
     creds = grpc::InsecureServerCredentials();

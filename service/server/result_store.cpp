@@ -1,8 +1,6 @@
 #include "server/result_store.h"
 
-#include <fcntl.h>
 #include <google/protobuf/util/json_util.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -10,34 +8,12 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "server/atomic_file.h"
 #include "server/sha256.h"
 
 namespace fs = std::filesystem;
 
 namespace spectra::service {
-
-namespace {
-
-// Writes a whole file under a temporary name, flushes it to disk and renames it into place.
-void write_atomically(const std::string& path, const std::string& data) {
-  const std::string temp = path + ".tmp";
-  const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) throw std::runtime_error("cannot write '" + temp + "'");
-  size_t written = 0;
-  while (written < data.size()) {
-    const ssize_t n = ::write(fd, data.data() + written, data.size() - written);
-    if (n <= 0) {
-      ::close(fd);
-      throw std::runtime_error("cannot write '" + temp + "'");
-    }
-    written += size_t(n);
-  }
-  ::fsync(fd);
-  ::close(fd);
-  fs::rename(temp, path);
-}
-
-}  // namespace
 
 bool is_valid_job_id(const std::string& id) {
   if (id.empty() || id.size() > kMaxJobIdLength) return false;
@@ -121,21 +97,15 @@ void ResultStore::write_manifest(const v1::JobInfo& job) {
   options.preserve_proto_field_names = true;
   if (!google::protobuf::util::MessageToJsonString(job, &json, options).ok())
     throw std::runtime_error("cannot encode the manifest of job " + job.job_id());
-  write_atomically(file_path(job.job_id(), "manifest.json"), json);
+  write_file_atomically(file_path(job.job_id(), "manifest.json"), json);
 }
 
 void ResultStore::commit_result(const std::string& job_id, const std::string& temp_path,
                                 const std::string& name, v1::ResultFile& file) {
-  const std::string path = file_path(job_id, name);
-  {
-    // Flush the rendered file before it gets its final name.
-    const int fd = ::open(temp_path.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd >= 0) ::fsync(fd), ::close(fd);
-  }
   file.set_name(name);
   file.set_size(fs::file_size(temp_path));
   file.set_sha256(sha256_hex_file(temp_path));
-  fs::rename(temp_path, path);
+  commit_file(temp_path, file_path(job_id, name));
 }
 
 std::vector<v1::JobInfo> ResultStore::load(std::vector<std::string>* problems) {

@@ -25,7 +25,9 @@ void check_value(const std::string& value, const std::string& where) {
     throw invalid_argument(where + ": value '" + value + "' is not a finite number");
 }
 
-std::vector<std::string> axis_values(const v1::SweepAxis& axis, size_t i, uint32_t max_points) {
+}  // namespace
+
+std::vector<std::string> sweep_axis_values(const v1::SweepAxis& axis, size_t i, uint32_t max_points) {
   const std::string where = axis_name(axis, i);
   std::vector<std::string> values;
   if (axis.has_list()) {
@@ -60,8 +62,6 @@ std::vector<std::string> axis_values(const v1::SweepAxis& axis, size_t i, uint32
   return values;
 }
 
-}  // namespace
-
 std::string format_sweep_value(double v) {
   if (v == 0) return "0";  // also for -0
   char buf[40];
@@ -83,7 +83,7 @@ std::vector<SweepPoint> expand_sweep(const v1::Sweep& sweep, uint32_t max_points
     if (!names.insert(axis.parameter()).second)
       throw invalid_argument(axis_name(axis, size_t(i)) + ": parameter '" + axis.parameter() +
                              "' is swept by more than one axis");
-    axes.push_back(axis_values(axis, size_t(i), max_points));
+    axes.push_back(sweep_axis_values(axis, size_t(i), max_points));
   }
   if (!v1::Combine_IsValid(sweep.combine()))
     throw invalid_argument("sweep.combine: " + std::to_string(sweep.combine()) +

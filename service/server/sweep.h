@@ -22,6 +22,10 @@ using SweepPoint = std::vector<std::pair<std::string, std::string>>;
 
 std::vector<SweepPoint> expand_sweep(const v1::Sweep& sweep, uint32_t max_points);
 
+// The values of one axis (the `i`-th, for messages) as the text substituted for `$name`; the
+// same refusals as expand_sweep for that axis.
+std::vector<std::string> sweep_axis_values(const v1::SweepAxis& axis, size_t i, uint32_t max_points);
+
 // Shortest text that reads back as `v` (for range values: 0.1 + 2*0.1 prints as 0.3).
 std::string format_sweep_value(double v);
 

@@ -1,8 +1,7 @@
 // Authentication: with a token file every call, including health checks, needs
 // `authorization: Bearer <token>`; a missing or wrong token is UNAUTHENTICATED. Without one the
 // server refuses to listen on anything but loopback.
-#include <grpcpp/impl/codegen/client_unary_call.h>
-#include <grpcpp/impl/codegen/rpc_method.h>
+#include "grpc/health/v1/health.grpc.pb.h"
 
 #include <cstdlib>
 
@@ -57,27 +56,16 @@ TEST_F(ServiceAuth, SubmitWithoutTokenQueuesNothing) {
   EXPECT_EQ(list.jobs_size(), 0);
 }
 
-// grpc.health.v1.Health/Check by hand (Debian ships no generated health stubs): the request is
-// HealthCheckRequest{service = 1: string} and the answer HealthCheckResponse{status = 1: enum,
-// SERVING = 1}, in protobuf wire format.
+// grpc.health.v1.Health/Check for the RenderService, through the generated stub.
 grpc::Status health_check(const std::string& address, const char* authorization, int* serving_status) {
   auto channel = grpc::CreateChannel(address, grpc::InsecureChannelCredentials());
-  const std::string service = "spectra.v1.RenderService";
-  const std::string wire = std::string("\x0a") + char(service.size()) + service;
-  grpc::Slice slice(wire);
-  grpc::ByteBuffer request(&slice, 1), response;
+  grpc::health::v1::HealthCheckRequest request;
+  request.set_service("spectra.v1.RenderService");
+  grpc::health::v1::HealthCheckResponse response;
   auto ctx = context_with_deadline();
   if (authorization) ctx->AddMetadata("authorization", authorization);
-  const grpc::internal::RpcMethod method("/grpc.health.v1.Health/Check", grpc::internal::RpcMethod::NORMAL_RPC);
-  const grpc::Status s = grpc::internal::BlockingUnaryCall<grpc::ByteBuffer, grpc::ByteBuffer>(
-      channel.get(), method, ctx.get(), request, &response);
-  std::vector<grpc::Slice> slices;
-  *serving_status = -1;
-  if (s.ok() && response.Dump(&slices).ok()) {
-    std::string bytes;
-    for (const auto& sl : slices) bytes.append(reinterpret_cast<const char*>(sl.begin()), sl.size());
-    *serving_status = bytes.size() == 2 && bytes[0] == 0x08 ? bytes[1] : 0;  // absent field: 0 (UNKNOWN)
-  }
+  const grpc::Status s = grpc::health::v1::Health::NewStub(channel)->Check(ctx.get(), request, &response);
+  *serving_status = s.ok() ? int(response.status()) : -1;
   return s;
 }
 

@@ -131,8 +131,9 @@ TEST(SweepArgs, ListsAndRanges) {
   EXPECT_EQ(range.stop, 7000);
   EXPECT_EQ(range.step, 1500);
   EXPECT_EQ(sweep_values(range, 100), (std::vector<std::string>{"2500", "4000", "5500", "7000"}));
-  // 0.1 steps: 0, 0.1, ..., 0.3 (0.1*3 = 0.30000000000000004 prints as such: the value itself).
-  EXPECT_EQ(sweep_values(parse_sweep_arg("x=0:0.3:0.1"), 100).size(), 4u);
+  // 0.1 steps: 0.1*3 is 0.30000000000000004, which the server substitutes as "0.3".
+  EXPECT_EQ(sweep_values(parse_sweep_arg("x=0:0.3:0.1"), 100),
+            (std::vector<std::string>{"0", "0.1", "0.2", "0.3"}));
   EXPECT_EQ(sweep_values(parse_sweep_arg("x=1:0:-0.5"), 100), (std::vector<std::string>{"1", "0.5", "0"}));
   EXPECT_EQ(sweep_values(parse_sweep_arg("x=5:5:0"), 100), std::vector<std::string>{"5"});
   // Invalid or oversized ranges are left to the server to report.

@@ -200,6 +200,26 @@ TEST_F(SubmitCli, RangeSweepNamesFilesAfterEachValue) {
     EXPECT_TRUE(fs::exists(out / f)) << f << "\n" << r.output;
 }
 
+// The client finds the files of each point under the value the server substitutes: a range's
+// 0.1*3 is "0.3" on both sides, so the mesh named after it goes up with the scene.
+TEST_F(SubmitCli, RangeValuesNameTheSameFilesOnTheClientAndTheServer) {
+  std::string scene = kScene;
+  scene.replace(scene.find("<include filename=\"parts/quad.xml\"/>"), 36,
+                "<default name=\"t\" value=\"0\"/>\n  <shape type=\"obj\">"
+                "<string name=\"filename\" value=\"meshes/quad_$t.obj\"/></shape>");
+  write_file(dir_ / "ranged/scene.xml", scene);
+  for (const char* t : {"0", "0.1", "0.2", "0.3"})
+    write_file(dir_ / "ranged/meshes" / (std::string("quad_") + t + ".obj"), kQuadObj);
+  const fs::path out = dir_ / "out_ranged";
+  const CliRun r = submit((dir_ / "ranged/scene.xml").string() + " --sweep t=0:0.3:0.1 --spp 1 -o " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("uploaded the scene and 4 files"), std::string::npos) << r.output;
+  const nlohmann::json m = nlohmann::json::parse(read_file(out / "manifest.json"));
+  ASSERT_EQ(m["points"].size(), 4u);
+  EXPECT_EQ(m["points"][3]["parameters"]["t"], "0.3");
+  EXPECT_TRUE(fs::exists(out / "t=0.3.exr")) << r.output;
+}
+
 // A label is client text: a newline in it must not start a line of the server's log that looks
 // like one of the server's own.
 TEST_F(SubmitCli, ALabelCannotForgeALogLine) {
