@@ -30,6 +30,12 @@ const char* kUsage =
     "                [--max-included-files N] [--max-file-bytes N] [--max-mesh-bytes N]\n"
     "                [--max-image-texels N] [--max-ply-elements N] [--max-ply-properties N]\n"
     "                [--max-job-memory-bytes N]\n"
+    "  spectra sweep plan SCENE.xml [--sweep ...]... [--zip] [--spp N] [--seed S] [--exposure STOPS]\n"
+    "                 [--root DIR] [--points-per-task K] -o PLAN_DIR\n"
+    "  spectra sweep run PLAN_DIR [--task I] [-t THREADS]\n"
+    "                 (without --task: $SLURM_ARRAY_TASK_ID, else $JOB_COMPLETION_INDEX)\n"
+    "  spectra sweep status PLAN_DIR\n"
+    "  spectra sweep gather PLAN_DIR -o DIR   (exit 1 and the missing tasks, as 3,17,42, on stdout)\n"
     "exit codes: 0 success, 2 bad input, 1 internal error\n";
 
 }  // namespace
@@ -46,6 +52,7 @@ int main(int argc, char** argv) {
     if (command == "submit") return spectra::cli::submit_command(argc, argv);
     if (command == "optics") return spectra::cli::optics_command(argc, argv);
     if (command == "serve") return spectra::cli::serve_command(argc, argv);
+    if (command == "sweep") return spectra::cli::sweep_command(argc, argv);
     std::fprintf(stderr, "spectra: unknown command '%s'\n%s", command.c_str(), kUsage);
     return 2;
   } catch (const spectra::cli::UsageError& e) {
