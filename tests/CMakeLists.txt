@@ -86,3 +86,27 @@ if(SPECTRA_BUILD_SERVICE)
     set_tests_properties(${_name} PROPERTIES LABELS service TIMEOUT 600)
   endforeach()
 endif()
+
+# `spectra sweep` and the cluster recipes of deploy/, run as a user runs them: the sweep
+# commands' layout and bad input; a real single-node Slurm on 127.0.0.1 (exit 77, reported as
+# skipped with the reason, where its daemons cannot start); the Kubernetes manifests checked
+# offline against the Kubernetes schemas; the Indexed Job's command line with
+# $JOB_COMPLETION_INDEX set.
+if(SPECTRA_BUILD_SERVICE)
+  find_package(Python3 COMPONENTS Interpreter REQUIRED)
+  set(_deploy_tests ${CMAKE_CURRENT_SOURCE_DIR}/deploy)
+  set(_sweep_scene ${_deploy_tests}/sky_sweep.xml)
+  add_test(NAME sweep_commands_test
+           COMMAND ${Python3_EXECUTABLE} ${_deploy_tests}/sweep_commands_test.py $<TARGET_FILE:spectra> ${_sweep_scene})
+  add_test(NAME slurm_sweep_test
+           COMMAND bash ${_deploy_tests}/slurm_sweep_test.sh $<TARGET_FILE:spectra> ${CMAKE_SOURCE_DIR}/deploy/slurm
+                   ${_sweep_scene})
+  add_test(NAME kubernetes_manifests_test
+           COMMAND ${Python3_EXECUTABLE} ${_deploy_tests}/kubernetes_manifests_test.py ${CMAKE_SOURCE_DIR}/deploy/kubernetes)
+  add_test(NAME kubernetes_index_test
+           COMMAND ${Python3_EXECUTABLE} ${_deploy_tests}/kubernetes_index_test.py $<TARGET_FILE:spectra>
+                   ${CMAKE_SOURCE_DIR}/deploy/kubernetes ${_sweep_scene})
+  set_tests_properties(sweep_commands_test slurm_sweep_test kubernetes_manifests_test kubernetes_index_test
+                       PROPERTIES LABELS deploy TIMEOUT 240)
+  set_tests_properties(slurm_sweep_test PROPERTIES SKIP_RETURN_CODE 77)
+endif()
