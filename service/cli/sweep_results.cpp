@@ -30,7 +30,7 @@ std::string record_json(const PointRecord& r) {
   for (const RecordFile& f : r.files)
     files.push_back({{"kind", f.kind}, {"name", f.name}, {"size", f.size}, {"sha256", f.sha256}});
   const json j = {{"index", r.index},     {"task", r.task},       {"parameters", params},
-                  {"files", files},       {"seconds", r.seconds}, {"host", r.host},
+                  {"files", files},       {"seconds", r.seconds}, {"render_seconds", r.render_seconds}, {"host", r.host},
                   {"reused_geometry", r.reused_geometry}};
   return j.dump(1, ' ', false, json::error_handler_t::replace) + "\n";
 }
@@ -47,6 +47,7 @@ PointRecord parse_record(const std::string& text) {
     r.files.push_back({f.at("kind").get<std::string>(), f.at("name").get<std::string>(), f.at("size").get<uint64_t>(),
                        f.at("sha256").get<std::string>()});
   r.seconds = j.at("seconds").get<double>();
+  r.render_seconds = j.at("render_seconds").get<double>();
   r.host = j.at("host").get<std::string>();
   r.reused_geometry = j.at("reused_geometry").get<bool>();
   return r;

@@ -4,7 +4,7 @@
 //   { "index": 3, "task": 1, "parameters": { "t": "0.3" },
 //     "files": [ { "kind": "RGB_EXR", "name": "t=0.3.exr", "size": 1234, "sha256": "<64 hex>" },
 //                { "kind": "PNG_PREVIEW", "name": "t=0.3.png", ... } ],
-//     "seconds": 1.25, "host": "node07", "reused_geometry": false }
+//     "seconds": 1.25, "render_seconds": 1.2, "host": "node07", "reused_geometry": false }
 // A point is done when its record reads back, belongs to it, and every file it lists has the
 // listed size and SHA-256. A point without a record is missing (never started, or killed before
 // its files were all in place: a partial file has a temporary name and no record). Anything else
@@ -28,7 +28,8 @@ struct PointRecord {
   uint32_t index = 0, task = 0;
   ParameterList parameters;
   std::vector<RecordFile> files;
-  double seconds = 0;  // load, build, render and write, on `host`
+  double seconds = 0;         // load, build, render and write, on `host`
+  double render_seconds = 0;  // of which the render loop
   std::string host;
   bool reused_geometry = false;
   const RecordFile* file(const std::string& kind) const;

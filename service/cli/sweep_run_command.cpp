@@ -106,6 +106,7 @@ class TaskRenderer {
     record.task = p.task;
     record.parameters = p.parameters;
     record.reused_geometry = r->reused_geometry;
+    record.render_seconds = r->result.stats.seconds;
     write_files(p, *r, record);
     record.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     record.host = host_;
