@@ -15,7 +15,7 @@ Prints, for a 1,000-point plan:
 /proc/loadavg before and after: figures taken while the load is well above zero are not the
 path's alone.
 
-usage: python3 bench/sweep_tasks_bench.py [SPECTRA_BINARY] [--points N]
+usage: python3 bench/sweep_tasks_bench.py [SPECTRA_BINARY] [--points N] [--repeats R]
 """
 import argparse
 import glob
@@ -92,6 +92,7 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("spectra", nargs="?", default="build/service/spectra")
     ap.add_argument("--points", type=int, default=1000)
+    ap.add_argument("--repeats", type=int, default=3)
     a = ap.parse_args()
     spectra, n = os.path.abspath(a.spectra), a.points
     load_before = loadavg()
@@ -99,31 +100,36 @@ def main():
     with tempfile.TemporaryDirectory(prefix="spectra_sweep_bench_") as work:
         open(os.path.join(work, "tiny.xml"), "w").write(SCENE)
 
-        # 1. two tasks of n/2 points: plan, both tasks one after the other, gather.
-        plan, t_plan = plan_sweep(spectra, work, "plan_seq", n, n // 2)
-        with Timed("run") as t_seq:
-            for task in (0, 1):
-                run([spectra, "sweep", "run", plan, "--task", str(task), "-t", "1"])
-        with Timed("gather") as t_gather:
-            run([spectra, "sweep", "gather", plan, "-o", os.path.join(work, "out_seq")])
-        rendering = render_seconds(plan)
+        # 1. two tasks of n/2 points, one after the other, then at once; alternated `repeats`
+        # times on fresh plans, and the fastest of each kept (the least disturbed by others).
+        seq, par = [], []
+        for r in range(a.repeats):
+            plan, t_plan = plan_sweep(spectra, work, f"plan_seq{r}", n, n // 2)
+            with Timed("run") as t_seq:
+                for task in (0, 1):
+                    run([spectra, "sweep", "run", plan, "--task", str(task), "-t", "1"])
+            with Timed("gather") as t_gather:
+                run([spectra, "sweep", "gather", plan, "-o", os.path.join(work, f"out_seq{r}")])
+            seq.append((t_seq.wall, t_plan, t_seq, t_gather, render_seconds(plan)))
+            plan2, _ = plan_sweep(spectra, work, f"plan_par{r}", n, n // 2)
+            with Timed("run") as t_par:
+                with ThreadPoolExecutor(2) as pool:
+                    list(pool.map(lambda task: run([spectra, "sweep", "run", plan2, "--task", str(task), "-t", "1"]),
+                                  (0, 1)))
+            par.append((t_par.wall, t_par))
+        _, t_plan, t_seq, t_gather, rendering = min(seq, key=lambda x: x[0])
+        _, t_par = min(par, key=lambda x: x[0])
         total = t_plan.wall + t_seq.wall + t_gather.wall
-        print(f"{n} points, 2 tasks of {n // 2}, run one after the other with -t 1:")
+        print(f"{n} points, 2 tasks of {n // 2}, run one after the other with -t 1 (fastest of {a.repeats}):")
         for t in (t_plan, t_seq, t_gather):
             print(f"  {t.label:7s} {t.wall:7.3f} s wall {t.cpu:7.3f} s CPU  ({1000 * t.wall / n:6.2f} ms/point)")
         print(f"  render loops {rendering:.3f} s in all ({1000 * rendering / n:.2f} ms/point)")
         print(f"  overhead beyond rendering: {1000 * (total - rendering) / n:.2f} ms/point "
               f"(plan {1000 * t_plan.wall / n:.2f}, run {1000 * (t_seq.wall - rendering) / n:.2f}, "
               f"gather {1000 * t_gather.wall / n:.2f})")
-
-        # 2. the same two tasks at once.
-        plan2, _ = plan_sweep(spectra, work, "plan_par", n, n // 2)
-        with Timed("run") as t_par:
-            with ThreadPoolExecutor(2) as pool:
-                list(pool.map(lambda task: run([spectra, "sweep", "run", plan2, "--task", str(task), "-t", "1"]),
-                              (0, 1)))
         print(f"  the two tasks at once: {t_par.wall:.3f} s wall {t_par.cpu:.3f} s CPU; "
-              f"speed-up 1 -> 2 tasks {t_seq.wall / t_par.wall:.2f}x")
+              f"speed-up 1 -> 2 tasks {t_seq.wall / t_par.wall:.2f}x by wall "
+              f"(a task also waits for its fsyncs, which the other task's work fills)")
 
         # 3. one task per point: a process per point, as an array of n indices runs them.
         plan3, _ = plan_sweep(spectra, work, "plan_one", n, 1)

@@ -88,8 +88,8 @@ class TaskRenderer {
 
   // Renders the points one at a time, each through render_point() as the service renders its
   // points. This is the seam for the one-pass sweep: points that differ only in spectral values
-  // can share one set of paths (docs/ARCHITECTURE.md), and then this loop hands such a group to
-  // one render and writes each point's files and record as write_point() does.
+  // can share one set of paths, and then this loop hands such a group to one render and writes
+  // each point's files and record as render_one() does.
   void render(const std::vector<const PlanPoint*>& points) {
     for (const PlanPoint* p : points) render_one(*p);
   }
