@@ -108,5 +108,7 @@ if(SPECTRA_BUILD_SERVICE)
                    ${CMAKE_SOURCE_DIR}/deploy/kubernetes ${_sweep_scene})
   set_tests_properties(sweep_commands_test slurm_sweep_test kubernetes_manifests_test kubernetes_index_test
                        PROPERTIES LABELS deploy TIMEOUT 240)
-  set_tests_properties(slurm_sweep_test PROPERTIES SKIP_RETURN_CODE 77)
+  # Its own waits are bounded (250 s at the very worst) below the timeout, so that it stops its
+  # daemons itself.
+  set_tests_properties(slurm_sweep_test PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 400)
 endif()

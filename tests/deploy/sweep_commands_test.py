@@ -6,6 +6,8 @@
   whose SHA-256 match hashlib's, and contact_sheet.png;
 - a byte changed in a result makes its point corrupt: status says so, gather exits 1 naming its
   task, and the task's next run renders it again (and only it);
+- a half-written file without its record leaves its point missing, and the rerun renders it
+  again to the same bytes;
 - a changed scene file in the plan stops `run` (exit 2);
 - an unknown parameter and a folder without a plan are bad input (exit 2).
 
@@ -83,6 +85,24 @@ def main():
         check(rc == 0 and "1 points rendered, 2 already done" in out, "task 0 renders only the corrupt point again")
         rc, out, _ = spectra("sweep", "status", plan)
         check("4 done, 0 missing, 0 corrupt" in out, "status: all done")
+
+        # A task killed while writing point 3: its EXR half-written under the temporary name, no
+        # record. The point is missing, the partial file is listed nowhere, and the rerun
+        # renders the point again.
+        results = os.path.join(plan, "results")
+        whole = open(os.path.join(results, "temperature=4500.exr"), "rb").read()
+        os.remove(os.path.join(results, "temperature=4500.json"))
+        os.remove(os.path.join(results, "temperature=4500.exr"))
+        open(os.path.join(results, ".partial-node7-4242-temperature=4500.exr"), "wb").write(whole[: len(whole) // 2])
+        rc, out, _ = spectra("sweep", "status", plan)
+        check("3 done, 1 missing, 0 corrupt" in out and "point 3 (task 1)" in out and ".partial" not in out,
+              "a half-written file without a record: the point is missing")
+        rc, out, _ = spectra("sweep", "gather", plan, "-o", os.path.join(work, "out3"))
+        check(rc == 1 and out.strip() == "1", "gather exits 1 naming task 1")
+        rc, out, _ = spectra("sweep", "run", plan, "--task", "1")
+        check(rc == 0 and "1 points rendered, 0 already done" in out
+              and open(os.path.join(results, "temperature=4500.exr"), "rb").read() == whole,
+              "task 1 renders point 3 again, to the same bytes")
 
         # The scene on the shared storage changed after planning.
         plan_scene = os.path.join(plan, "scene", os.path.basename(scene))
