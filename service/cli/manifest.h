@@ -10,7 +10,9 @@
 //                   "file": "temperature=2500.exr", "size": 1234, "sha256": "<64 hex>",
 //                   "seconds": 3.25, "reused_geometry": false }, ... ] }
 // Parameter values are the strings the server substituted for `$name`; parameters keep the
-// order of the sweep axes. "seed" is present only when given.
+// order of the sweep axes. "seed" is present only when given. `spectra sweep gather` writes the
+// same file with "server": "" and the plan's id as "job_id", and "seconds" measured on the
+// task's host.
 #include <cstdint>
 #include <optional>
 #include <string>
