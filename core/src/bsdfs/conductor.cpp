@@ -8,6 +8,7 @@
 #include "spectra/embedded_data.h"
 #include "spectra/fresnel.h"
 #include "spectra/spectrum_property.h"
+#include "spectra/plugin_registry.h"
 
 namespace spectra {
 
@@ -98,8 +99,6 @@ class ConductorBsdf final : public Bsdf {
 
 }  // namespace
 
-std::vector<std::string> conductor_material_names() { return {std::begin(kMaterials), std::end(kMaterials)}; }
-
 ConductorIndex named_conductor_index(const std::string& material) {
   if (std::find_if(std::begin(kMaterials), std::end(kMaterials), [&](const char* m) { return material == m; }) ==
       std::end(kMaterials))
@@ -119,11 +118,7 @@ std::unique_ptr<Bsdf> make_conductor_bsdf(std::shared_ptr<Spectrum> eta, std::sh
                                           std::shared_ptr<Spectrum> specular_reflectance,
                                           std::shared_ptr<const FresnelTerm> coating) {
   if (!specular_reflectance) specular_reflectance = make_uniform_spectrum(1.0f);
-  try {
-    check_conductor_index({eta, k});
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(std::string("conductor: ") + e.what());
-  }
+  check_conductor_index({eta, k}, "conductor");
   return std::make_unique<ConductorBsdf>(std::move(eta), std::move(k), std::move(specular_reflectance),
                                          std::move(coating));
 }
@@ -132,6 +127,15 @@ std::unique_ptr<Bsdf> build_conductor_bsdf(const SceneNode& node, std::shared_pt
   ConductorIndex index = conductor_index_parameter(node);
   return make_conductor_bsdf(std::move(index.eta), std::move(index.k),
                              reflectance_property(node, "specular_reflectance", 1.0f), std::move(coating));
+}
+
+Plugin<BsdfFactory> conductor_plugin() {
+  return {"conductor",
+          [](const SceneNode& node, BuildContext&) -> std::shared_ptr<const Bsdf> {
+            return build_conductor_bsdf(node);
+          },
+          "A smooth metal: the exact complex Fresnel reflectance of n + ik.",
+          conductor_index_docs()};
 }
 
 }  // namespace spectra

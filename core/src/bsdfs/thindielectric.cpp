@@ -7,6 +7,7 @@
 #include "bsdfs/ior_parameter.h"
 #include "spectra/fresnel.h"
 #include "spectra/spectrum_property.h"
+#include "spectra/plugin_registry.h"
 
 namespace spectra {
 
@@ -115,6 +116,15 @@ std::unique_ptr<Bsdf> build_thindielectric_bsdf(const SceneNode& node) {
   return make_thindielectric_bsdf(std::move(int_ior), std::move(ext_ior),
                                   reflectance_property(node, "specular_reflectance", 1.0f),
                                   reflectance_property(node, "specular_transmittance", 1.0f));
+}
+
+Plugin<BsdfFactory> thindielectric_plugin() {
+  return {"thindielectric",
+          [](const SceneNode& node, BuildContext&) -> std::shared_ptr<const Bsdf> {
+            return build_thindielectric_bsdf(node);
+          },
+          "A thin slab (a window pane): the sum of its internal reflections, no refraction of the ray.",
+          dielectric_interface_docs("factor on transmission, in [0, 1]; a band-pass filter with a tabulated spectrum")};
 }
 
 }  // namespace spectra

@@ -1,34 +1,19 @@
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <string>
 
 #include "integrators/light_sampling.h"
+#include "integrators/path_terms.h"
+#include "one_pass/one_pass_integrator.h"
 #include "spectra/integrator.h"
+#include "spectra/plugin_registry.h"
 #include "spectra/sampler.h"
 #include "spectra/spectrum.h"
 
 namespace spectra {
 
 namespace {
-
-// Beer–Lambert transmittance exp(−σa·t) over a distance t (scene units) inside an absorbing
-// medium; t = ∞ (a path or shadow ray leaving to an environment from inside) gives 0 where
-// σa > 0 and 1 where σa = 0.
-SampledSpectrum transmittance(const Spectrum& sigma_a, const SampledWavelengths& w, float t) {
-  SampledSpectrum tr = sigma_a.sample(w);
-  for (int i = 0; i < kNumWavelengths; ++i) tr[i] = tr[i] > 0 ? std::exp(-tr[i] * t) : 1.0f;
-  return tr;
-}
-
-// Radiance gathered by a branch of a path that carried its own copy of the wavelengths, expressed
-// for the parent's: the film divides by the parent's pdfs, so a branch that dropped its secondary
-// wavelengths (pdf 0, hero pdf / N) is rescaled to give the same estimate.
-SampledSpectrum for_parent_wavelengths(const SampledSpectrum& L, const SampledWavelengths& branch,
-                                       const SampledWavelengths& parent) {
-  SampledSpectrum out(0.0f);
-  for (int i = 0; i < kNumWavelengths; ++i)
-    if (branch.pdf(i) > 0) out[i] = L[i] * (parent.pdf(i) / branch.pdf(i));
-  return out;
-}
 
 class PathIntegrator final : public Integrator {
  public:
@@ -47,6 +32,11 @@ class PathIntegrator final : public Integrator {
   std::string to_string() const override {
     return "path(max_depth=" + (max_depth_ == std::numeric_limits<int>::max() ? std::string("-1") : std::to_string(max_depth_)) +
            ", rr_depth=" + std::to_string(rr_depth_) + ")";
+  }
+
+  std::unique_ptr<OnePassIntegrator> one_pass() const override {
+    return make_one_pass_path_integrator(max_depth_ == std::numeric_limits<int>::max() ? -1 : max_depth_, rr_depth_,
+                                         hide_emitters_);
   }
 
 
@@ -100,12 +90,10 @@ class PathIntegrator final : public Integrator {
                         const Bsdf& bsdf, Vec3 wi, Vec2 u_dir, SampledWavelengths& w, Sampler& sampler,
                         PathStats& stats) const {
     SampledSpectrum L(0.0f);
-    // u = 0 picks reflection whenever it has any probability, u just below 1 transmission.
-    const struct { float u; unsigned lobe; } lobes[2] = {{0.0f, kBsdfDeltaReflection},
-                                                          {std::nextafter(1.0f, 0.0f), kBsdfDeltaTransmission}};
-    for (const auto& lobe : lobes) {
-      SampledWavelengths wb = w;
-      const std::optional<BsdfSample> bs = bsdf.sample(si, wi, lobe.u, u_dir, wb);
+    const DeltaLobes lobes = bsdf.sample_delta_lobes(si, wi, u_dir, w);
+    for (const DeltaBranch& lobe : branches_of(lobes)) {
+      SampledWavelengths wb = lobe.w;
+      const std::optional<BsdfSample>& bs = lobe.sample;
       if (!bs || bs->lobe != lobe.lobe || !(bs->pdf > 0)) continue;
       if (!w.secondary_terminated() && wb.secondary_terminated()) ++stats.secondary_terminated;
       PathState branch = p;
@@ -259,6 +247,28 @@ class PathIntegrator final : public Integrator {
 
 std::unique_ptr<Integrator> make_path_integrator(int max_depth, int rr_depth, bool hide_emitters) {
   return std::make_unique<PathIntegrator>(max_depth, rr_depth, hide_emitters);
+}
+
+Plugin<IntegratorFactory> path_integrator_plugin() {
+  return {"path",
+          [](const SceneNode& node) {
+            const bool hide = node.get_bool("hide_emitters", false);
+            const int64_t max_depth = node.get_int("max_depth", -1);
+            const int64_t rr_depth = node.get_int("rr_depth", 5);
+            // The integrator counts in int; a larger value is refused rather than silently changed.
+            constexpr int64_t kMaxDepth = std::numeric_limits<int>::max();
+            if (max_depth < -1 || max_depth == 0 || max_depth > kMaxDepth)
+              node.fail("max_depth", "must be -1 (unlimited) or lie in [1, " + std::to_string(kMaxDepth) + "], got " +
+                                         std::to_string(max_depth));
+            if (rr_depth < 1 || rr_depth > kMaxDepth)
+              node.fail("rr_depth",
+                        "must lie in [1, " + std::to_string(kMaxDepth) + "], got " + std::to_string(rr_depth));
+            return make_path_integrator(int(max_depth), int(rr_depth), hide);
+          },
+          "Unidirectional path tracing with next-event estimation and MIS (power heuristic), Mitsuba 3's semantics.",
+          {{"max_depth", "integer", "-1", "longest path in segments, the camera ray included; -1: no limit"},
+           {"rr_depth", "integer", "5", "depth from which Russian roulette may end paths"},
+           {"hide_emitters", "boolean", "false", "emitters seen directly by the camera appear black"}}};
 }
 
 }  // namespace spectra
