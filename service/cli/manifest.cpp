@@ -71,6 +71,10 @@ std::string manifest_json(const Manifest& m) {
   if (m.seed) j["seed"] = *m.seed;
   j["combine"] = m.combine;
   j["contact_sheet"] = m.contact_sheet;
+  if (m.one_pass) {
+    j["one_pass"] = *m.one_pass;
+    j["one_pass_reason"] = m.one_pass_reason;
+  }
   nlohmann::ordered_json points = nlohmann::ordered_json::array();
   for (const ManifestPoint& p : m.points) {
     nlohmann::ordered_json params = nlohmann::ordered_json::object();

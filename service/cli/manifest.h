@@ -6,6 +6,7 @@
 // manifest.json:
 //   { "scene": "scenes/cbox_blackbody.xml", "server": "127.0.0.1:50051", "job_id": "...",
 //     "spp": 64, "seed": 0, "combine": "grid", "contact_sheet": "contact_sheet.png",
+//     "one_pass": true, "one_pass_reason": "...",   (spectra render --sweep only)
 //     "points": [ { "index": 0, "parameters": { "temperature": "2500" },
 //                   "file": "temperature=2500.exr", "size": 1234, "sha256": "<64 hex>",
 //                   "seconds": 3.25, "reused_geometry": false }, ... ] }
@@ -39,6 +40,10 @@ struct Manifest {
   std::optional<uint64_t> seed;
   std::string combine = "grid";  // "grid" or "zip"
   std::string contact_sheet;     // empty when none was written
+  // Whether every point came from one pass over shared paths (spectra/one_pass_sweep.h), and
+  // why or why not; written as "one_pass" and "one_pass_reason" when set.
+  std::optional<bool> one_pass;
+  std::string one_pass_reason;
   std::vector<ManifestPoint> points;
 };
 

@@ -7,6 +7,7 @@
 #include "commands.h"
 #include "output_file.h"
 #include "progress_bar.h"
+#include "render_sweep.h"
 #include "server/render_record.h"
 #include "spectra/film.h"
 #include "spectra/image.h"
@@ -45,9 +46,18 @@ int render_command(int argc, char** argv) {
   int spectral_bins = -1;
   double exposure = 0;
   std::string root_dir;  // --root: the folder the scene's files may come from; "": the scene's
+  RenderSweepOptions sweep;  // with --sweep: -o names a folder
+  bool max_film_bytes_given = false;
   while (!args.done()) {
     const std::string a = args.next();
-    if (a == "-D") {
+    if (a == "--sweep") {
+      sweep.axes.push_back(parse_sweep_arg(args.value_of(a)));
+    } else if (a == "--zip") {
+      sweep.zip = true;
+    } else if (a == "--max-film-bytes") {
+      sweep.max_film_bytes = uint64_t(parse_integer(a, args.value_of(a), 1 << 20, 1LL << 50));
+      max_film_bytes_given = true;
+    } else if (a == "-D") {
       defines.insert(parse_define(args.value_of(a)));
     } else if (a.rfind("-D", 0) == 0 && a.size() > 2) {
       defines.insert(parse_define(a.substr(2)));
@@ -74,6 +84,19 @@ int render_command(int argc, char** argv) {
     }
   }
   if (scene_path.empty()) throw UsageError("no scene file given");
+  if (sweep.axes.empty() && (sweep.zip || max_film_bytes_given))
+    throw UsageError("--zip and --max-film-bytes go with --sweep");
+  if (!sweep.axes.empty()) {
+    if (out_path.empty()) throw UsageError("no output folder given (-o DIR)");
+    sweep.scene = scene_path;
+    sweep.root = root_dir;
+    sweep.out_dir = out_path;
+    sweep.defines = defines;
+    sweep.settings = settings;
+    sweep.spectral_bins = spectral_bins;
+    sweep.exposure = exposure;
+    return render_sweep(sweep);
+  }
   if (out_path.empty()) throw UsageError("no output given (-o OUT.exr)");
   check_exr_output_name("-o", out_path);
   const std::string png_path = replace_extension(out_path, ".png");

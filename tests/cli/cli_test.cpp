@@ -186,3 +186,51 @@ TEST(Cli, InfoRejectsUnusedParameter) {
 }
 
 }  // namespace
+
+// `render --sweep`: a sweep on this machine, in one pass where the points differ only in
+// material values, with what `submit` writes.
+TEST(CliRenderSweep, AOnePointSweepIsTheStandaloneRenderBitForBit) {
+  const std::string dir = temp_dir() + "/sweep_one";
+  const std::string small = " -D spp=4 -D resolution_x=48 -D resolution_y=36 --seed 3";
+  const CliRun swept = run("render " + kScenes + "/soap_bubble.xml --sweep thickness=700" + small + " -o " + dir);
+  ASSERT_EQ(swept.exit_code, 0) << swept.output;
+  const std::string alone_path = temp_dir() + "/alone_700.exr";
+  const CliRun alone = run("render " + kScenes + "/soap_bubble.xml -D thickness=700" + small + " -o " + alone_path);
+  ASSERT_EQ(alone.exit_code, 0) << alone.output;
+  EXPECT_EQ(spectra::read_exr(dir + "/thickness=700.exr").pixels, spectra::read_exr(alone_path).pixels);
+}
+
+TEST(CliRenderSweep, AMaterialSweepRunsInOnePassAndWritesWhatSubmitWrites) {
+  const std::string dir = temp_dir() + "/sweep_film";
+  const CliRun r = run("render " + kScenes + "/soap_bubble.xml --sweep thickness=0:600:300 -D spp=2 "
+                       "-D resolution_x=32 -D resolution_y=24 -o " + dir);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("3 points in one pass"), std::string::npos) << r.output;
+  for (const char* f : {"thickness=0.exr", "thickness=300.png", "thickness=600.exr", "contact_sheet.png"})
+    EXPECT_TRUE(std::filesystem::exists(dir + "/" + f)) << f;
+  std::ifstream in(dir + "/manifest.json");
+  const std::string manifest((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(manifest.find("\"one_pass\": true"), std::string::npos) << manifest;
+  EXPECT_NE(manifest.find("\"file\": \"thickness=300.exr\""), std::string::npos) << manifest;
+}
+
+TEST(CliRenderSweep, AGeometrySweepFallsBackAndSaysWhy) {
+  const std::string dir = temp_dir() + "/sweep_res";
+  const CliRun r = run("render " + kScenes + "/soap_bubble.xml --sweep resolution_x=24,32 -D spp=1 -o " + dir);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("point by point: point 1 changes more than BSDF and emitter values"), std::string::npos)
+      << r.output;
+  std::ifstream in(dir + "/manifest.json");
+  const std::string manifest((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(manifest.find("\"one_pass\": false"), std::string::npos) << manifest;
+}
+
+TEST(CliRenderSweep, FilmsOverTheMemoryLimitAreRefusedBeforeRendering) {
+  const std::string dir = temp_dir() + "/sweep_big";
+  // 64 points of 2000 x 1500 pixels: about 8 GiB of films, over a 1 GiB limit.
+  const CliRun r = run("render " + kScenes + "/soap_bubble.xml --sweep thickness=0:630:10 -D resolution_x=2000 "
+                       "-D resolution_y=1500 --max-film-bytes 1073741824 -o " + dir);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--max-film-bytes"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/thickness=0.exr"));
+}

@@ -46,6 +46,9 @@ class OnePassSweep {
 
   const OnePassDecision& decision() const { return decision_; }
   const Scene& scene() const { return *scene_; }
+  // The film every point's film is made from, which the caller may change before render()
+  // (its spectral bins, say).
+  FilmSettings& film() { return scene_->film; }
   size_t point_count() const { return point_count_; }
 
   // One result per point, in order; the statistics are the shared pass's, the invalid sample
