@@ -4,9 +4,12 @@
 
 #include "cli_args.h"
 #include "commands.h"
+#include "server/sweep.h"
 #include "spectra/integrator.h"
+#include "spectra/one_pass_sweep.h"
 #include "spectra/scene_builder.h"
 #include "spectra/scene_description.h"
+#include "submit_sweep.h"
 
 namespace spectra::cli {
 
@@ -15,9 +18,13 @@ int info_command(int argc, char** argv) {
   std::string scene_path;
   std::map<std::string, std::string> defines;
   std::string root_dir;  // --root: the folder the scene's files may come from; "": the scene's
+  std::vector<SweepArg> axes;  // --sweep: say how the sweep would run
+  bool zip = false;
   while (!args.done()) {
     const std::string a = args.next();
-    if (a == "-D") defines.insert(parse_define(args.value_of(a)));
+    if (a == "--sweep") axes.push_back(parse_sweep_arg(args.value_of(a)));
+    else if (a == "--zip") zip = true;
+    else if (a == "-D") defines.insert(parse_define(args.value_of(a)));
     else if (a.rfind("-D", 0) == 0 && a.size() > 2) defines.insert(parse_define(a.substr(2)));
     else if (a == "--root") root_dir = args.value_of(a);
     else if (!a.empty() && a[0] == '-') throw UsageError("unknown option '" + a + "'");
@@ -57,6 +64,20 @@ int info_command(int argc, char** argv) {
               scene->sampler.sample_count, (unsigned long long)scene->sampler.seed);
   std::printf("integrator: %s\n", scene->integrator->to_string().c_str());
   std::printf("camera: %s\n", scene->camera->to_string().c_str());
+  if (!axes.empty()) {
+    // Every point loads and builds, as a render would check it, and the sweep says which way
+    // it would run.
+    std::vector<SceneDescription> points;
+    for (const service::SweepPoint& p : service::expand_sweep(sweep_message(axes, zip), 1u << 16)) {
+      std::map<std::string, std::string> d = defines;
+      for (const auto& [name, value] : p) d[name] = value;
+      points.push_back(load_scene_description(scene_path, d, root_dir));
+    }
+    const size_t n = points.size();
+    const OnePassSweep sweep(std::move(points));
+    std::printf("sweep: %zu points, %s: %s\n", n, sweep.decision().one_pass ? "one pass" : "point by point",
+                sweep.decision().reason.c_str());
+  }
   return 0;
 }
 

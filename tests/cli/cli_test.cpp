@@ -234,3 +234,13 @@ TEST(CliRenderSweep, FilmsOverTheMemoryLimitAreRefusedBeforeRendering) {
   EXPECT_NE(r.output.find("--max-film-bytes"), std::string::npos) << r.output;
   EXPECT_FALSE(std::filesystem::exists(dir + "/thickness=0.exr"));
 }
+
+TEST(CliRenderSweep, InfoSaysWhichWayASweepRuns) {
+  const CliRun film = run("info " + kScenes + "/soap_bubble.xml --sweep thickness=100,200");
+  ASSERT_EQ(film.exit_code, 0) << film.output;
+  EXPECT_NE(film.output.find("sweep: 2 points, one pass"), std::string::npos) << film.output;
+  const CliRun radius = run("info " + kScenes + "/soap_bubble.xml --sweep resolution_y=24,36");
+  ASSERT_EQ(radius.exit_code, 0) << radius.output;
+  EXPECT_NE(radius.output.find("sweep: 2 points, point by point: point 1 changes"), std::string::npos)
+      << radius.output;
+}
