@@ -6,7 +6,7 @@
 // manifest.json:
 //   { "scene": "scenes/cbox_blackbody.xml", "server": "127.0.0.1:50051", "job_id": "...",
 //     "spp": 64, "seed": 0, "combine": "grid", "contact_sheet": "contact_sheet.png",
-//     "one_pass": true, "one_pass_reason": "...",   (spectra render --sweep only)
+//     "one_pass": true, "one_pass_reason": "...",   (when the renderer said how it ran the sweep)
 //     "points": [ { "index": 0, "parameters": { "temperature": "2500" },
 //                   "file": "temperature=2500.exr", "size": 1234, "sha256": "<64 hex>",
 //                   "seconds": 3.25, "reused_geometry": false }, ... ] }

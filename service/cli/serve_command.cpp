@@ -62,6 +62,8 @@ int serve_command(int argc, char** argv) {
     else if (a == "--max-request-bytes") limits.max_request_bytes = uint64_t(parse_integer(a, args.value_of(a), 1024, 1LL << 31));
     else if (a == "--max-queued-jobs") limits.max_queued_jobs = uint32_t(parse_integer(a, args.value_of(a), 1, 1 << 16));
     else if (a == "--max-upload-files") limits.max_upload_files = uint32_t(parse_integer(a, args.value_of(a), 1, 1 << 24));
+    else if (a == "--max-sweep-film-bytes")
+      limits.max_sweep_film_bytes = uint64_t(parse_integer(a, args.value_of(a), 1 << 20, 1LL << 50));
     else if (a == "--max-parse-seconds") limits.max_parse_seconds = parse_number(a, args.value_of(a), 0, 86400);
     else if (const service::InputLimitFlag* f = service::find_input_limit_flag(a))
       f->set(limits.input, parse_integer(a, args.value_of(a), f->min, f->max));

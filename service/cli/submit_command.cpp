@@ -219,6 +219,7 @@ struct PointResult {
 
 struct JobOutcome {
   v1::JobState state = v1::JOB_STATE_UNSPECIFIED;
+  std::optional<v1::SweepMode> mode;  // how the server runs the sweep, once it has said
   std::map<uint32_t, PointResult> points;
   std::vector<std::string> failures;
 };
@@ -262,7 +263,19 @@ JobOutcome watch(Client& c, const std::string& job_id, uint32_t points) {
       last_sequence = int64_t(e.sequence());
       retries = 0;
       if (e.has_tiles() && e.tiles().total() > 0) {
-        fraction[e.tiles().point()] = double(e.tiles().done()) / e.tiles().total();
+        const double f = double(e.tiles().done()) / e.tiles().total();
+        // In one pass every point advances with the pass's tiles.
+        if (out.mode && out.mode->one_pass()) {
+          for (uint32_t p = 0; p < points; ++p)
+            if (!out.points.count(p)) fraction[p] = f;
+        } else {
+          fraction[e.tiles().point()] = f;
+        }
+      } else if (e.has_sweep_mode()) {
+        out.mode = e.sweep_mode();
+        if (!isatty(STDERR_FILENO))
+          std::fprintf(stderr, "spectra submit: %s: %s\n", out.mode->one_pass() ? "one pass" : "point by point",
+                       out.mode->reason().c_str());
       } else if (e.has_point_finished()) {
         PointResult& p = out.points[e.point_finished().point()];
         p.finished = e.point_finished();
@@ -392,6 +405,10 @@ int run(const Options& o) {
   manifest.spp = o.spp;
   manifest.seed = o.seed;
   manifest.combine = o.zip ? "zip" : "grid";
+  if (outcome.mode) {
+    manifest.one_pass = outcome.mode->one_pass();
+    manifest.one_pass_reason = outcome.mode->reason();
+  }
   std::vector<ContactTile> tiles;
   for (size_t i = 0; i < finished.size(); ++i) {
     const v1::PointFinished& p = *finished[i];

@@ -11,6 +11,7 @@
 
 #include "server/point_render.h"
 #include "server/release_memory.h"
+#include "spectra/one_pass_sweep.h"
 #include "server/render_record.h"
 #include "server/scene_request.h"
 #include "server/service_error.h"
@@ -286,6 +287,10 @@ void JobManager::runner_loop() {
       finish_job_locked(*job, v1::FAILED, "time budget of " + format_sweep_value(budget) + " s exceeded");
       continue;
     }
+    if (job->next_point == 0 && job->points.size() > 1 && !job->info.has_one_pass() && run_one_pass(lock, *job)) {
+      work_cv_.notify_all();
+      continue;
+    }
     const uint32_t index = job->next_point++;
     job->phase = JobPhase::RenderingPoint;
     job->point_started = Clock::now();
@@ -306,6 +311,119 @@ void JobManager::runner_loop() {
     settle_point_locked(*job, index, outcome, finished, reason);
     work_cv_.notify_all();
   }
+}
+
+bool JobManager::run_one_pass(std::unique_lock<std::mutex>& lock, Job& job) {
+  // The runner holds every point while it decides: no other runner takes one.
+  job.phase = JobPhase::RenderingPoint;
+  job.next_point = uint32_t(job.points.size());
+  job.point_started = Clock::now();
+  job.point_fraction = 0;
+  const v1::RenderSettings& s = job.request.settings();
+  std::unique_ptr<OnePassSweep> sweep;
+  std::string reason;
+  Outcome outcome = Outcome::Finished;
+  const auto failed = [&](std::string why) { outcome = Outcome::Failed, reason = std::move(why); };
+  lock.unlock();
+  try {
+    pool_->arena.execute([&] {
+      sweep = prepare_one_pass(job.scene_path, job.sandbox_dir, job.points, s, options_.limits.input, &job.cancel);
+      if (sweep->decision().one_pass) check_scene_limits(sweep->scene(), s, options_.limits);
+    });
+    if (sweep->decision().one_pass) {
+      const uint64_t bytes = one_pass_film_bytes(sweep->scene().film) * job.points.size();
+      if (bytes > options_.limits.max_sweep_film_bytes)
+        failed("the one-pass sweep's " + std::to_string(job.points.size()) + " films need " +
+               std::to_string(bytes >> 20) + " MiB, over --max-sweep-film-bytes (" +
+               std::to_string(options_.limits.max_sweep_film_bytes >> 20) + " MiB)");
+    }
+  } catch (const Cancelled&) {
+    outcome = Outcome::Cancelled;
+  } catch (const SceneError& e) {
+    failed(scene_refusal(relative_message(job, e.what())).what());
+  } catch (const std::exception& e) {
+    failed(std::string("internal error: ") + relative_message(job, e.what()));
+  }
+  lock.lock();
+  if (job.phase == JobPhase::EndedWhileRunning) {  // cancelled or stopped meanwhile; nothing made
+    release_job_locked(job);
+    return true;
+  }
+  const bool one_pass = outcome != Outcome::Finished || sweep->decision().one_pass;
+  if (!one_pass) {
+    // Point by point, from the first: the runner's loop goes on with it.
+    job.info.set_one_pass(false);
+    job.info.set_one_pass_reason(sweep->decision().reason);
+    v1::JobEvent e;
+    e.mutable_sweep_mode()->set_one_pass(false);
+    e.mutable_sweep_mode()->set_reason(sweep->decision().reason);
+    emit_locked(job, std::move(e));
+    job.phase = JobPhase::BetweenPoints;
+    job.next_point = 0;
+    return false;
+  }
+  std::vector<v1::PointFinished> finished(job.points.size());
+  if (outcome == Outcome::Finished) {
+    job.info.set_one_pass(true);
+    job.info.set_one_pass_reason(sweep->decision().reason);
+    v1::JobEvent mode;
+    mode.mutable_sweep_mode()->set_one_pass(true);
+    mode.mutable_sweep_mode()->set_reason(sweep->decision().reason);
+    emit_locked(job, std::move(mode));
+    for (uint32_t i = 0; i < job.points.size(); ++i) {
+      v1::JobEvent started;
+      started.mutable_point_started()->set_point(i);
+      for (const auto& [name, value] : job.points[i]) (*started.mutable_point_started()->mutable_parameters())[name] = value;
+      emit_locked(job, std::move(started));
+    }
+    lock.unlock();
+    try {
+      std::optional<std::vector<RenderedPoint>> points;
+      pool_->arena.execute([&] {
+        points = render_one_pass(*sweep, s, &job.cancel, [&](int done, int total) {
+          std::lock_guard<std::mutex> guard(mutex_);
+          if (job.ended()) return;
+          job.point_fraction = total > 0 ? double(done) / total : 0;
+          v1::JobEvent e;
+          e.mutable_tiles()->set_point(0);
+          e.mutable_tiles()->set_done(uint32_t(done));
+          e.mutable_tiles()->set_total(uint32_t(total));
+          emit_locked(job, std::move(e));
+        });
+      });
+      sweep.reset();  // the films and the scene, before the files are written
+      if (!points || job.cancel.cancelled()) {
+        outcome = Outcome::Cancelled;
+      } else {
+        const double share = std::chrono::duration<double>(Clock::now() - job.point_started).count() / points->size();
+        for (uint32_t i = 0; i < points->size(); ++i) {
+          finished[i].set_point(i);
+          for (const auto& [name, value] : job.points[i]) (*finished[i].mutable_parameters())[name] = value;
+          write_job_point(job, i, (*points)[i], finished[i]);
+          finished[i].set_seconds(share);
+        }
+      }
+    } catch (const std::exception& e) {
+      failed(std::string("internal error: ") + relative_message(job, e.what()));
+    }
+    lock.lock();
+  }
+  // Settled as if the points had run in turn: the last one ends the job. A job that ends
+  // before (cancelled meanwhile, or a result that cannot be recorded) keeps none of the rest.
+  uint32_t settled = 0;
+  while (settled < job.points.size() && job.phase != JobPhase::Ended) {
+    const bool ended_meanwhile = job.phase == JobPhase::EndedWhileRunning;
+    if (!ended_meanwhile) job.phase = JobPhase::RenderingPoint;
+    job.next_point = settled + 1;
+    settle_point_locked(job, settled, outcome, finished[settled], reason);
+    ++settled;
+    if (ended_meanwhile) break;  // settle kept or removed that point and released the job
+  }
+  for (uint32_t k = settled; k < job.points.size(); ++k) {
+    const bool kept = stopping_ && outcome == Outcome::Finished && record_point_locked(job, finished[k]).empty();
+    if (!kept) remove_point_files(job, finished[k]);
+  }
+  return true;
 }
 
 void JobManager::settle_point_locked(Job& job, uint32_t index, Outcome outcome,

@@ -94,6 +94,10 @@ class JobManager {
 
   void runner_loop();
   Job* pick_job_locked();
+  // For a job of several points before its first: decides whether they render in one pass
+  // (SweepMode), and if so renders and settles them all. Returns false when the job goes on
+  // point by point. Unlocks `lock` while it loads, builds and renders.
+  bool run_one_pass(std::unique_lock<std::mutex>& lock, Job& job);
   // Renders and writes one point outside the lock: Finished with `finished` filled, Failed with
   // the `reason`, or Cancelled.
   Outcome run_point(Job& job, uint32_t index, v1::PointFinished& finished, std::string& reason);

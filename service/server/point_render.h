@@ -9,6 +9,7 @@
 //  4. render;
 //  5. write each output kind under a name the caller chooses, EXRs with the `spectra` record.
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,6 +18,7 @@
 #include "server/service_limits.h"
 #include "server/sweep.h"
 #include "spectra/cancel_token.h"
+#include "spectra/one_pass_sweep.h"
 #include "spectra/render.h"
 #include "spectra/v1/render.pb.h"
 
@@ -48,6 +50,18 @@ std::optional<RenderedPoint> render_point(SceneReuse& scenes, const std::string&
                                           const std::string& sandbox_dir, const SweepPoint& point,
                                           const v1::RenderSettings& settings, const InputLimits& limits,
                                           const CancelToken* cancel, const PointHooks& hooks = {});
+
+// The points of a sweep prepared to render in one pass: every point's description loaded as
+// render_point loads it, then OnePassSweep (spectra/one_pass_sweep.h) built, with the film's
+// outputs set. Its decision() says whether they qualify. SceneError, and Cancelled.
+std::unique_ptr<OnePassSweep> prepare_one_pass(const std::string& scene_path, const std::string& sandbox_dir,
+                                               const std::vector<SweepPoint>& points,
+                                               const v1::RenderSettings& settings, const InputLimits& limits,
+                                               const CancelToken* cancel);
+// Renders a prepared one-pass sweep that qualifies: one RenderedPoint per point, or nullopt
+// when `cancel` was raised before the images were complete.
+std::optional<std::vector<RenderedPoint>> render_one_pass(const OnePassSweep& sweep, const v1::RenderSettings& settings,
+                                                          const CancelToken* cancel, const ProgressCallback& progress);
 
 // Writes output `kind` of a rendered point to `path` (PNG with the request's exposure; EXRs
 // with `record` as their `spectra` attribute, render_record.h).

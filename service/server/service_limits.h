@@ -19,6 +19,9 @@ struct ServiceLimits {
   // --max-parse-seconds: loading and building every point's scene to validate a submission.
   // Checked between one load or build and the next (the core cannot stop one half-way).
   double max_parse_seconds = 300;
+  // --max-sweep-film-bytes: the films of a sweep rendered in one pass, one per point, together
+  // (one_pass_film_bytes each). A job over it fails before rendering, naming the flag.
+  uint64_t max_sweep_film_bytes = uint64_t(4) << 30;
   // What loading one point's scene may cost (input_limit_flags.h names the flag of each field):
   // the core's defaults, but a job's memory budget (--max-job-memory-bytes) of 2 GiB.
   InputLimits input = [] {
