@@ -8,6 +8,7 @@ bool read_sweep_request_arg(const std::string& a, ArgReader& args, SweepRequest&
   else if (a == "--spp") r.spp = uint32_t(parse_integer(a, args.value_of(a), 1, 1 << 24));
   else if (a == "--seed") r.seed = uint64_t(parse_integer(a, args.value_of(a), 0, (1LL << 62)));
   else if (a == "--exposure") r.exposure = parse_number(a, args.value_of(a), -64, 64);
+  else if (a == "--point-by-point") r.point_by_point = true;
   else if (a == "--root") r.root = args.value_of(a);
   else if (!a.empty() && a[0] == '-') return false;
   else if (r.scene.empty()) r.scene = a;
@@ -30,6 +31,7 @@ v1::RenderSettings render_settings(const SweepRequest& r) {
   settings.add_outputs(v1::RGB_EXR);
   settings.add_outputs(v1::PNG_PREVIEW);
   settings.set_exposure_stops(float(r.exposure));
+  settings.set_point_by_point(r.point_by_point);
   return settings;
 }
 

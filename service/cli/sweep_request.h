@@ -2,7 +2,7 @@
 // What `spectra submit` and `spectra sweep plan` both take: a scene, the sweep over its `$name`
 // parameters and the render settings, with the same flags:
 //   SCENE.xml [--sweep name=v1,v2,...]... [--sweep name=start:stop:step]... [--zip] [--spp N]
-//   [--seed S] [--exposure STOPS] [--root DIR]
+//   [--seed S] [--exposure STOPS] [--point-by-point] [--root DIR]
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -22,6 +22,7 @@ struct SweepRequest {
   uint32_t spp = 0;  // 0: the scene's own sample count
   std::optional<uint64_t> seed;
   double exposure = 0;  // stops, for the PNG previews
+  bool point_by_point = false;  // --point-by-point: never one pass (render.proto)
 };
 
 // Takes `arg` (and its value from `args`) when it is one of the flags above or the scene; false

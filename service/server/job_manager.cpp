@@ -314,12 +314,22 @@ void JobManager::runner_loop() {
 }
 
 bool JobManager::run_one_pass(std::unique_lock<std::mutex>& lock, Job& job) {
+  const v1::RenderSettings& s = job.request.settings();
+  if (s.point_by_point()) {
+    const std::string why = "the job asks for its points one by one (point_by_point)";
+    job.info.set_one_pass(false);
+    job.info.set_one_pass_reason(why);
+    v1::JobEvent e;
+    e.mutable_sweep_mode()->set_one_pass(false);
+    e.mutable_sweep_mode()->set_reason(why);
+    emit_locked(job, std::move(e));
+    return false;
+  }
   // The runner holds every point while it decides: no other runner takes one.
   job.phase = JobPhase::RenderingPoint;
   job.next_point = uint32_t(job.points.size());
   job.point_started = Clock::now();
   job.point_fraction = 0;
-  const v1::RenderSettings& s = job.request.settings();
   std::unique_ptr<OnePassSweep> sweep;
   std::string reason;
   Outcome outcome = Outcome::Finished;
@@ -380,7 +390,11 @@ bool JobManager::run_one_pass(std::unique_lock<std::mutex>& lock, Job& job) {
     try {
       std::optional<std::vector<RenderedPoint>> points;
       pool_->arena.execute([&] {
+        const double budget = s.time_budget_seconds();
+        const auto budget_end = job.started + std::chrono::duration_cast<Clock::duration>(
+                                                  std::chrono::duration<double>(budget > 0 ? budget : 0));
         points = render_one_pass(*sweep, s, &job.cancel, [&](int done, int total) {
+          if (budget > 0 && Clock::now() > budget_end && !job.budget_exceeded.exchange(true)) job.cancel.cancel();
           std::lock_guard<std::mutex> guard(mutex_);
           if (job.ended()) return;
           job.point_fraction = total > 0 ? double(done) / total : 0;

@@ -126,6 +126,7 @@ TEST(ServiceJobs, ConcurrentClientsShareThePool) {
       v1::SubmitSweepRequest r = temperature_request({"3000", "4000", "5000", "6000"});
       r.mutable_settings()->set_spp(16);
       r.mutable_settings()->set_seed(uint64_t(c));
+      r.mutable_settings()->set_point_by_point(true);  // the round robin is point by point
       r.set_label("client " + std::to_string(c));
       ++ready;
       while (ready < kClients) std::this_thread::yield();

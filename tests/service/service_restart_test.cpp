@@ -27,6 +27,7 @@ Before run_and_stop(const std::string& results) {
 
   v1::SubmitSweepRequest slow = temperature_request({"3000", "3500", "4000", "4500", "5000", "5500"});
   slow.mutable_settings()->set_spp(64);
+  slow.mutable_settings()->set_point_by_point(true);  // finished points before the stop
   slow.mutable_settings()->mutable_resolution()->set_width(64);
   slow.mutable_settings()->mutable_resolution()->set_height(64);
   b.interrupted_id = submit_ok(*stub, slow);
