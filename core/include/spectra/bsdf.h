@@ -90,6 +90,41 @@ class Bsdf {
     d.transmission = sample(si, wi, DeltaLobes::kTransmissionU, u2, d.transmission_w);
     return d;
   }
+
+  // Batch forms of the calls above, for the BSDFs of the points of a one-pass sweep
+  // (one_pass_sweep.h) at one vertex: points[k] is point k's BSDF (this one is among them), and
+  // each result is exactly what that point's own call gives. The defaults make those calls in
+  // turn; a BSDF whose points share most of the work (films that differ only in their thickness
+  // share the Fresnel coefficients of their interfaces, the angles in the film and every
+  // per-wavelength factor) overrides them, and makes the calls itself for any point of another
+  // class.
+  //
+  // sample() of each point with the same u1 and u2, each from the wavelengths `w`: out_w[k] holds
+  // them as point k's call leaves them.
+  virtual void sample_for_each(const Bsdf* const* points, int n, const SurfaceInteraction& si, Vec3 wi,
+                               float u1, Vec2 u2, const SampledWavelengths& w,
+                               std::optional<BsdfSample>* out, SampledWavelengths* out_w) const {
+    for (int k = 0; k < n; ++k) {
+      out_w[k] = w;
+      out[k] = points[k]->sample(si, wi, u1, u2, out_w[k]);
+    }
+  }
+  // sample_delta_lobes() of each point.
+  virtual void sample_delta_lobes_for_each(const Bsdf* const* points, int n, const SurfaceInteraction& si,
+                                           Vec3 wi, Vec2 u2, const SampledWavelengths& w,
+                                           DeltaLobes* out) const {
+    for (int k = 0; k < n; ++k) out[k] = points[k]->sample_delta_lobes(si, wi, u2, w);
+  }
+  // eval() then pdf() towards wo of each point in turn, into f[k] and pdf[k], all with the one
+  // `w` (as those calls in that order would see and leave it).
+  virtual void eval_pdf_for_each(const Bsdf* const* points, int n, const SurfaceInteraction& si, Vec3 wi,
+                                 Vec3 wo, SampledWavelengths& w, SampledSpectrum* f, float* pdf) const {
+    for (int k = 0; k < n; ++k) {
+      f[k] = points[k]->eval(si, wi, wo, w);
+      pdf[k] = points[k]->pdf(si, wi, wo, w);
+    }
+  }
+
   virtual std::string to_string() const = 0;
   bool has_smooth() const { return flags() & kBsdfSmooth; }
   // Absorption coefficient σa(λ) (per unit scene length) of the medium this surface encloses, on

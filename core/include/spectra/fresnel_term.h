@@ -45,6 +45,18 @@ class FresnelTerm {
                          const SampledSpectrum& k_substrate, const SampledWavelengths& w,
                          const SurfaceInteraction& si) const = 0;
 
+  // eval() of each of terms[0], …, terms[n − 1] (this term among them) at the same angle,
+  // substrate and wavelengths into out[k], exactly as each term's own call gives it: the terms of
+  // the points of a one-pass sweep at one vertex (one_pass_sweep.h). The default makes the n
+  // calls; a term whose points share most of the work (a thin film whose points differ only in
+  // thickness) overrides it.
+  virtual void eval_for_each(const FresnelTerm* const* terms, int n, float cos_theta_i,
+                             const SampledSpectrum& n_substrate, const SampledSpectrum& k_substrate,
+                             const SampledWavelengths& w, const SurfaceInteraction& si,
+                             FresnelRT* out) const {
+    for (int k = 0; k < n; ++k) out[k] = terms[k]->eval(cos_theta_i, n_substrate, k_substrate, w, si);
+  }
+
   virtual std::string to_string() const = 0;
 };
 

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <typeinfo>
 
+#include "bsdfs/fresnel_for_each.h"
 #include "bsdfs/ior_parameter.h"
 #include "spectra/plugin_registry.h"
 #include "spectra/scene_error.h"
@@ -44,6 +46,29 @@ class ThinWalledBsdf final : public Bsdf {
     return d;
   }
 
+  // The points that are thin-walled films evaluate their terms together (for_each_fresnel).
+  void sample_for_each(const Bsdf* const* points, int n, const SurfaceInteraction& si, Vec3 wi, float u1, Vec2 u2,
+                       const SampledWavelengths& w, std::optional<BsdfSample>* out,
+                       SampledWavelengths* out_w) const override {
+    films_for_each(points, n, si, wi, w, [&](int k, const Film* film) {
+      out_w[k] = w;
+      out[k] = film ? lobe(wi, *film, u1) : std::nullopt;
+    }, [&](int k) {
+      out_w[k] = w;
+      out[k] = points[k]->sample(si, wi, u1, u2, out_w[k]);
+    });
+  }
+
+  void sample_delta_lobes_for_each(const Bsdf* const* points, int n, const SurfaceInteraction& si, Vec3 wi, Vec2 u2,
+                                   const SampledWavelengths& w, DeltaLobes* out) const override {
+    films_for_each(points, n, si, wi, w, [&](int k, const Film* film) {
+      DeltaLobes& d = out[k];
+      d.reflection_w = d.transmission_w = w;
+      d.reflection = film ? lobe(wi, *film, DeltaLobes::kReflectionU) : std::nullopt;
+      d.transmission = film ? lobe(wi, *film, DeltaLobes::kTransmissionU) : std::nullopt;
+    }, [&](int k) { out[k] = points[k]->sample_delta_lobes(si, wi, u2, w); });
+  }
+
   std::string to_string() const override { return label_ + "(thin_walled, " + term_->to_string() + ")"; }
 
  private:
@@ -52,18 +77,51 @@ class ThinWalledBsdf final : public Bsdf {
     float p_reflect;
   };
 
+  // Signed: from behind, the term sees its stack in reverse order (ambient on both sides).
+  static float signed_cos(Vec3 wi) { return std::clamp(cos_theta(wi), -1.0f, 1.0f); }
+
+  SampledSpectrum ambient_eta(const SampledWavelengths& w) const {
+    return ambient_->dispersive() ? sample_eta(*ambient_, w) : SampledSpectrum(constant_ambient_);
+  }
+
   // The film's R and T at `wi`, and the probability of sampling reflection; none where wi is not
   // a direction.
   std::optional<Film> film_at(const SurfaceInteraction& si, Vec3 wi, SampledWavelengths& w) const {
-    // Signed: from behind, the term sees its stack in reverse order (ambient on both sides).
-    const float cos_i = std::clamp(cos_theta(wi), -1.0f, 1.0f);
+    const float cos_i = signed_cos(wi);
     if (!std::isfinite(cos_i)) return std::nullopt;
-    const SampledSpectrum n_ambient =
-        ambient_->dispersive() ? sample_eta(*ambient_, w) : SampledSpectrum(constant_ambient_);
-    Film film{term_->eval(cos_i, n_ambient, SampledSpectrum(0.0f), w, si), 0.0f};
-    film.p_reflect = reflect_probability(film.f, w);
+    return film_of(term_->eval(cos_i, ambient_eta(w), SampledSpectrum(0.0f), w, si), w);
+  }
+
+  static std::optional<Film> film_of(const FresnelRT& f, const SampledWavelengths& w) {
+    Film film{f, reflect_probability(f, w)};
     if (film.p_reflect < 0) return std::nullopt;
     return film;
+  }
+
+  // film_at of every point that is a thin-walled film, all terms at once: visit(k, film) with
+  // null where there is none; other(k) for the points of another class.
+  template <class Visit, class Other>
+  static void films_for_each(const Bsdf* const* points, int n, const SurfaceInteraction& si, Vec3 wi,
+                             const SampledWavelengths& w, Visit&& visit, Other&& other) {
+    const float cos_i = signed_cos(wi);
+    const auto film_point = [&](int k) { return typeid(*points[k]) == typeid(ThinWalledBsdf); };
+    for_each_fresnel(
+        n, si,
+        [&](int k, FresnelQuery& q) {
+          if (!std::isfinite(cos_i) || !film_point(k)) return false;
+          const auto& b = static_cast<const ThinWalledBsdf&>(*points[k]);
+          q.term = b.term_.get();
+          q.cos_theta_i = cos_i;
+          q.n_substrate = b.ambient_eta(w);
+          q.k_substrate = SampledSpectrum(0.0f);
+          q.w = w;
+          return true;
+        },
+        [&](int k, const FresnelRT* f) {
+          if (!film_point(k)) return other(k);
+          const std::optional<Film> film = f ? film_of(*f, w) : std::nullopt;
+          visit(k, film ? &*film : nullptr);
+        });
   }
 
   // The lobe that u1 picks.

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <typeinfo>
 
 #include "bsdfs/conductor_parameter.h"
+#include "bsdfs/fresnel_for_each.h"
 #include "spectra/embedded_data.h"
 #include "spectra/fresnel.h"
 #include "spectra/spectrum_property.h"
@@ -66,22 +68,43 @@ class ConductorBsdf final : public Bsdf {
                                    SampledWavelengths& w) const override {
     const float cos_i = cos_theta(wi);
     if (!(cos_i > 0)) return std::nullopt;  // one-sided, as Mitsuba 3
-    BsdfSample s;
-    s.wo = Vec3{-wi.x, -wi.y, wi.z};
-    s.pdf = 1.0f;
-    s.lobe = kBsdfDeltaReflection;
-    s.weight = reflectance_->sample(w);
     if (coating_) {
-      // The ideal mirror is the substrate n = 0, k = 1 (R = 1 bare, as Mitsuba defines it).
-      const SampledSpectrum n = eta_ ? eta_->sample(w) : SampledSpectrum(0.0f);
-      const SampledSpectrum k = eta_ ? k_->sample(w) : SampledSpectrum(1.0f);
-      s.weight *= coating_->eval(std::min(cos_i, 1.0f), n, k, w, si).R;
-    } else if (eta_) {
+      const FresnelQuery q = coating_query(cos_i, w);
+      return coated_sample(wi, coating_->eval(q.cos_theta_i, q.n_substrate, q.k_substrate, w, si), w);
+    }
+    BsdfSample s = mirror_sample(wi, w);
+    if (eta_) {
       const SampledSpectrum n = eta_->sample(w), k = k_->sample(w);
       for (int i = 0; i < kNumWavelengths; ++i)
         s.weight[i] *= fresnel_conductor(std::min(cos_i, 1.0f), n[i], k[i]).R;
     }
     return s;
+  }
+
+  // The coated conductors among `points` evaluate their terms together (for_each_fresnel).
+  void sample_for_each(const Bsdf* const* points, int n, const SurfaceInteraction& si, Vec3 wi, float u1, Vec2 u2,
+                       const SampledWavelengths& w, std::optional<BsdfSample>* out,
+                       SampledWavelengths* out_w) const override {
+    const auto coated = [&](int k) -> const ConductorBsdf* {
+      if (typeid(*points[k]) != typeid(ConductorBsdf)) return nullptr;
+      const auto* b = static_cast<const ConductorBsdf*>(points[k]);
+      return b->coating_ ? b : nullptr;
+    };
+    const float cos_i = cos_theta(wi);
+    for_each_fresnel(
+        n, si,
+        [&](int k, FresnelQuery& q) {
+          const ConductorBsdf* b = coated(k);
+          if (!b || !(cos_i > 0)) return false;
+          q = b->coating_query(cos_i, w);
+          return true;
+        },
+        [&](int k, const FresnelRT* f) {
+          out_w[k] = w;
+          const ConductorBsdf* b = coated(k);
+          if (!b) out[k] = points[k]->sample(si, wi, u1, u2, out_w[k]);
+          else out[k] = f ? std::optional<BsdfSample>(b->coated_sample(wi, *f, w)) : std::nullopt;
+        });
   }
 
   std::string to_string() const override {
@@ -92,6 +115,33 @@ class ConductorBsdf final : public Bsdf {
   }
 
  private:
+  BsdfSample mirror_sample(Vec3 wi, const SampledWavelengths& w) const {
+    BsdfSample s;
+    s.wo = Vec3{-wi.x, -wi.y, wi.z};
+    s.pdf = 1.0f;
+    s.lobe = kBsdfDeltaReflection;
+    s.weight = reflectance_->sample(w);
+    return s;
+  }
+
+  // The coating's call at cos_i > 0 on this metal. The ideal mirror is the substrate n = 0, k = 1
+  // (R = 1 bare, as Mitsuba defines it).
+  FresnelQuery coating_query(float cos_i, const SampledWavelengths& w) const {
+    FresnelQuery q;
+    q.term = coating_.get();
+    q.cos_theta_i = std::min(cos_i, 1.0f);
+    q.n_substrate = eta_ ? eta_->sample(w) : SampledSpectrum(0.0f);
+    q.k_substrate = eta_ ? k_->sample(w) : SampledSpectrum(1.0f);
+    q.w = w;
+    return q;
+  }
+
+  BsdfSample coated_sample(Vec3 wi, const FresnelRT& f, const SampledWavelengths& w) const {
+    BsdfSample s = mirror_sample(wi, w);
+    s.weight *= f.R;
+    return s;
+  }
+
   std::shared_ptr<Spectrum> eta_, k_;  // both null for the ideal mirror
   std::shared_ptr<Spectrum> reflectance_;
   std::shared_ptr<const FresnelTerm> coating_;  // null: the bare interface

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <typeinfo>
 
+#include "bsdfs/fresnel_for_each.h"
 #include "bsdfs/ior_parameter.h"
 #include "spectra/fresnel.h"
 #include "spectra/scene_error.h"
@@ -75,6 +77,42 @@ class DielectricBsdf final : public Bsdf {
     return s;
   }
 
+  // Under a coating, both lobes from one evaluation of the term.
+  DeltaLobes sample_delta_lobes(const SurfaceInteraction& si, Vec3 wi, Vec2 u2, const SampledWavelengths& w) const override {
+    if (!coating_) return Bsdf::sample_delta_lobes(si, wi, u2, w);
+    DeltaLobes d;
+    d.reflection_w = d.transmission_w = w;
+    const float cos_i = std::clamp(cos_theta(wi), -1.0f, 1.0f);
+    if (!std::isfinite(cos_i)) return d;
+    coated_lobes(wi, cos_i, coating_->eval(cos_i, substrate_eta(w), SampledSpectrum(0.0f), w, si), d);
+    return d;
+  }
+
+  // The coated points evaluate their terms together (for_each_fresnel).
+  void sample_for_each(const Bsdf* const* points, int n, const SurfaceInteraction& si, Vec3 wi, float u1, Vec2 u2,
+                       const SampledWavelengths& w, std::optional<BsdfSample>* out,
+                       SampledWavelengths* out_w) const override {
+    coated_for_each(points, n, si, wi, w, [&](int k, const DielectricBsdf* b, float cos_i, const FresnelRT* f) {
+      out_w[k] = w;
+      if (!b) out[k] = points[k]->sample(si, wi, u1, u2, out_w[k]);
+      else out[k] = f ? b->coated_lobe(wi, cos_i, *f, u1, out_w[k]) : std::nullopt;
+    });
+  }
+
+  void sample_delta_lobes_for_each(const Bsdf* const* points, int n, const SurfaceInteraction& si, Vec3 wi, Vec2 u2,
+                                   const SampledWavelengths& w, DeltaLobes* out) const override {
+    coated_for_each(points, n, si, wi, w, [&](int k, const DielectricBsdf* b, float cos_i, const FresnelRT* f) {
+      if (!b) {
+        out[k] = points[k]->sample_delta_lobes(si, wi, u2, w);
+        return;
+      }
+      DeltaLobes& d = out[k];
+      d = DeltaLobes();
+      d.reflection_w = d.transmission_w = w;
+      if (f) b->coated_lobes(wi, cos_i, *f, d);
+    });
+  }
+
   std::string to_string() const override {
     return "dielectric(int_ior=" + int_->to_string() + ", ext_ior=" + ext_->to_string() +
            ", specular_reflectance=" + reflectance_->to_string() +
@@ -93,10 +131,17 @@ class DielectricBsdf final : public Bsdf {
   // four even then (a dispersive film over a constant-index base never terminates).
   std::optional<BsdfSample> sample_coated(const SurfaceInteraction& si, Vec3 wi, float cos_i, float u1,
                                           SampledWavelengths& w) const {
+    return coated_lobe(wi, cos_i, coating_->eval(cos_i, substrate_eta(w), SampledSpectrum(0.0f), w, si), u1, w);
+  }
+
+  SampledSpectrum substrate_eta(const SampledWavelengths& w) const {
+    return int_->dispersive() ? sample_eta(*int_, w) : SampledSpectrum(constant_int_);
+  }
+
+  // The lobe u1 picks, from the coating's R and T at cos_i.
+  std::optional<BsdfSample> coated_lobe(Vec3 wi, float cos_i, FresnelRT f, float u1, SampledWavelengths& w) const {
     const float eta_hero = dispersive_ ? relative_eta(w.lambda_nm(0)) : constant_eta_;
     const DielectricFresnel<float> bare = fresnel_dielectric(cos_i, eta_hero);
-    const SampledSpectrum n_substrate = int_->dispersive() ? sample_eta(*int_, w) : SampledSpectrum(constant_int_);
-    FresnelRT f = coating_->eval(cos_i, n_substrate, SampledSpectrum(0.0f), w, si);
     // Beyond the critical angle nothing crosses; the term agrees up to round-off, which must not
     // open a transmission lobe with no direction.
     if (bare.cos_theta_t == 0) f.T = SampledSpectrum(0.0f);
@@ -125,6 +170,39 @@ class DielectricBsdf final : public Bsdf {
       for (int i = 1; i < kNumWavelengths; ++i) s.weight[i] = 0.0f;
     }
     return s;
+  }
+
+  // Both slots of DeltaLobes from one R and T.
+  void coated_lobes(Vec3 wi, float cos_i, const FresnelRT& f, DeltaLobes& d) const {
+    d.reflection = coated_lobe(wi, cos_i, f, DeltaLobes::kReflectionU, d.reflection_w);
+    d.transmission = coated_lobe(wi, cos_i, f, DeltaLobes::kTransmissionU, d.transmission_w);
+  }
+
+  // The coated dielectrics among `points` evaluate their terms at wi together: visit(k, b, cos_i,
+  // f) with b the point's BSDF (null when it is not a coated dielectric: the caller makes its own
+  // call) and f its R and T (null where wi is not a direction).
+  template <class Visit>
+  static void coated_for_each(const Bsdf* const* points, int n, const SurfaceInteraction& si, Vec3 wi,
+                              const SampledWavelengths& w, Visit&& visit) {
+    const float cos_i = std::clamp(cos_theta(wi), -1.0f, 1.0f);
+    const auto coated = [&](int k) -> const DielectricBsdf* {
+      if (typeid(*points[k]) != typeid(DielectricBsdf)) return nullptr;
+      const auto* b = static_cast<const DielectricBsdf*>(points[k]);
+      return b->coating_ ? b : nullptr;
+    };
+    for_each_fresnel(
+        n, si,
+        [&](int k, FresnelQuery& q) {
+          const DielectricBsdf* b = coated(k);
+          if (!b || !std::isfinite(cos_i)) return false;
+          q.term = b->coating_.get();
+          q.cos_theta_i = cos_i;
+          q.n_substrate = b->substrate_eta(w);
+          q.k_substrate = SampledSpectrum(0.0f);
+          q.w = w;
+          return true;
+        },
+        [&](int k, const FresnelRT* f) { visit(k, coated(k), cos_i, f); });
   }
 
   float relative_eta(float lambda_nm) const { return float(int_->eta(lambda_nm) / ext_->eta(lambda_nm)); }

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <sstream>
 #include <stdexcept>
+#include <typeinfo>
 
 #include "bsdfs/coated_base.h"
 #include "bsdfs/fresnel_lanes.h"
@@ -60,6 +62,39 @@ class ThinFilmTerm final : public FresnelTerm {
                       broadcast(constant_film_d_), broadcast(0.0), thickness_nm_d_);
   }
 
+  // The films of the points that are thin films with this one's indices at this hit (whatever
+  // their thicknesses, textured or not) share one optics setup (airy_film_lanes_thicknesses);
+  // any other term makes its own call.
+  void eval_for_each(const FresnelTerm* const* terms, int n, float cos_theta_i, const SampledSpectrum& n_substrate,
+                     const SampledSpectrum& k_substrate, const SampledWavelengths& w, const SurfaceInteraction& si,
+                     FresnelRT* out) const override {
+    const LaneInputs shared = inputs(w, si);
+    constexpr int kChunk = 32;
+    double thickness_nm[kChunk];
+    int index[kChunk];
+    PolarizedRTLanes rt[kChunk];
+    int m = 0;
+    const auto flush = [&] {
+      eval_lanes_thicknesses(cos_theta_i, n_substrate, k_substrate, w, shared, thickness_nm, m, rt);
+      for (int j = 0; j < m; ++j) out[index[j]] = fresnel_lanes::unpolarised(rt[j]);
+      m = 0;
+    };
+    for (int k = 0; k < n; ++k) {
+      const FresnelTerm* term = terms[k];
+      if (typeid(*term) == typeid(ThinFilmTerm)) {
+        const LaneInputs in = static_cast<const ThinFilmTerm*>(term)->inputs(w, si);
+        if (same_indices(in, shared)) {
+          thickness_nm[m] = in.thickness_nm;
+          index[m++] = k;
+          if (m == kChunk) flush();
+          continue;
+        }
+      }
+      out[k] = term->eval(cos_theta_i, n_substrate, k_substrate, w, si);
+    }
+    if (m > 0) flush();
+  }
+
   std::string to_string() const override {
     std::ostringstream s;
     s << "thin_film(thickness=";
@@ -76,19 +111,44 @@ class ThinFilmTerm final : public FresnelTerm {
   __attribute__((noinline)) FresnelRT eval_general(float cos_theta_i, const SampledSpectrum& n_substrate,
                                                    const SampledSpectrum& k_substrate, const SampledWavelengths& w,
                                                    const SurfaceInteraction& si) const {
+    const LaneInputs in = general_inputs(w, si);
+    return eval_lanes(cos_theta_i, n_substrate, k_substrate, w, in.n_ext, in.n_film, in.k_film, in.thickness_nm);
+  }
+
+  // The film's own inputs to the optics at one hit: its indices at the path's wavelengths and its
+  // thickness.
+  struct LaneInputs {
+    lanes::D4 n_ext, n_film, k_film;
+    double thickness_nm;
+  };
+
+  LaneInputs inputs(const SampledWavelengths& w, const SurfaceInteraction& si) const {
     using lanes::broadcast;
-    using lanes::D4;
+    if (constant_) return {broadcast(constant_ext_d_), broadcast(constant_film_d_), broadcast(0.0), thickness_nm_d_};
+    return general_inputs(w, si);
+  }
+
+  LaneInputs general_inputs(const SampledWavelengths& w, const SurfaceInteraction& si) const {
+    using lanes::broadcast;
     // The texture's bounds were checked against [0, 20000] nm when the scene was built; the
     // clamp only keeps a NaN from a broken texture out of the optics.
-    const double d = thickness_ ? std::clamp(thickness_->eval_float(si), 0.0f, kMaxThicknessNm) : thickness_nm_;
+    LaneInputs in;
+    in.thickness_nm = thickness_ ? std::clamp(thickness_->eval_float(si), 0.0f, kMaxThicknessNm) : thickness_nm_;
     // A non-dispersive index is the same float at every wavelength, widened once at
     // construction; a dispersive one is rounded to float per wavelength first, as a
     // SampledSpectrum holds it, so that both give the optics the same inputs.
-    D4 n_ext = broadcast(constant_ext_d_), n_film = broadcast(constant_film_d_);
-    if (ext_dispersive_) n_ext = widen(sample_eta(*ext_, w));
-    if (film_dispersive_) n_film = widen(sample_eta(*film_, w));
-    const D4 k_film = film_k_zero_ ? broadcast(0.0) : widen(film_k_->sample(w));
-    return eval_lanes(cos_theta_i, n_substrate, k_substrate, w, n_ext, n_film, k_film, d);
+    in.n_ext = broadcast(constant_ext_d_), in.n_film = broadcast(constant_film_d_);
+    if (ext_dispersive_) in.n_ext = widen(sample_eta(*ext_, w));
+    if (film_dispersive_) in.n_film = widen(sample_eta(*film_, w));
+    in.k_film = film_k_zero_ ? broadcast(0.0) : widen(film_k_->sample(w));
+    return in;
+  }
+
+  // The same indices in every lane, bit for bit: then only the thickness tells two films apart.
+  static bool same_indices(const LaneInputs& a, const LaneInputs& b) {
+    return std::memcmp(&a.n_ext, &b.n_ext, sizeof a.n_ext) == 0 &&
+           std::memcmp(&a.n_film, &b.n_film, sizeof a.n_film) == 0 &&
+           std::memcmp(&a.k_film, &b.k_film, sizeof a.k_film) == 0;
   }
 
   // All four hero wavelengths in one four-lane evaluation (airy_film_lanes, in double: thin_film.h
@@ -105,6 +165,20 @@ class ThinFilmTerm final : public FresnelTerm {
         broadcast(thickness_nm), from_substrate ? n_ext : n_sub,
         from_substrate ? broadcast(0.0) : widen(k_substrate), fresnel_lanes::wavelengths_nm(w));
     return fresnel_lanes::unpolarised(f);
+  }
+
+  // eval_lanes at several thicknesses (airy_film_lanes_thicknesses), into out[j].
+  static void eval_lanes_thicknesses(float cos_theta_i, const SampledSpectrum& n_substrate,
+                                     const SampledSpectrum& k_substrate, const SampledWavelengths& w,
+                                     const LaneInputs& in, const double* thickness_nm, int count,
+                                     PolarizedRTLanes* out) {
+    using lanes::broadcast;
+    const lanes::D4 n_sub = widen(n_substrate);
+    const bool from_substrate = cos_theta_i < 0;
+    airy_film_lanes_thicknesses(broadcast(std::fabs(double(cos_theta_i))), from_substrate ? n_sub : in.n_ext,
+                                in.n_film, in.k_film, from_substrate ? in.n_ext : n_sub,
+                                from_substrate ? broadcast(0.0) : widen(k_substrate), fresnel_lanes::wavelengths_nm(w),
+                                thickness_nm, count, out);
   }
 
   std::shared_ptr<const IorSpectrum> ext_, film_;

@@ -110,17 +110,23 @@ class OnePassPathIntegrator final : public OnePassIntegrator {
                                               SampledWavelengths& w, std::vector<SampledSpectrum>& value,
                                               float* mean_probability) {
     const int n = points.count();
+    // Per thread, reused from vertex to vertex: nothing here calls back into delta_lobe.
+    thread_local std::vector<std::optional<BsdfSample>> samples;
+    thread_local std::vector<SampledWavelengths> sample_w;
+    samples.resize(size_t(n));
+    sample_w.resize(size_t(n));
+    points.bsdf(0, shape).sample_for_each(points.bsdfs(shape), n, si, wi, delta_lobe_u(lobe), u_dir, w,
+                                          samples.data(), sample_w.data());
     std::optional<BsdfSample> first;
     SampledWavelengths first_w = w;
     double probability = 0;
     value.assign(size_t(n), SampledSpectrum(0.0f));
     for (int k = 0; k < n; ++k) {
-      SampledWavelengths wk = w;
-      const std::optional<BsdfSample> bs = points.bsdf(k, shape).sample(si, wi, delta_lobe_u(lobe), u_dir, wk);
+      const std::optional<BsdfSample>& bs = samples[size_t(k)];
       if (!bs || bs->lobe != lobe || !(bs->pdf > 0)) continue;
       value[size_t(k)] = bs->weight * bs->pdf;
       probability += bs->pdf;
-      if (!first) first = bs, first_w = wk;
+      if (!first) first = bs, first_w = sample_w[size_t(k)];
     }
     if (mean_probability) *mean_probability = float(probability / n);
     if (first) w = first_w;
@@ -128,8 +134,9 @@ class OnePassPathIntegrator final : public OnePassIntegrator {
   }
 
   // PathIntegrator::split for every point. Where the BSDF varies, each point evaluates both
-  // lobes (Bsdf::sample_delta_lobes) and its value goes to its own branch throughput; the
-  // branch follows the first point that has the lobe (they share its direction).
+  // lobes (Bsdf::sample_delta_lobes, for all points in one call) and its value goes to its own
+  // branch throughput; the branch follows the first point that has the lobe (they share its
+  // direction).
   void split(const Scene& scene, const SweepPoints& points, const PathState& p, const SurfaceInteraction& si,
              int shape, Vec3 wi, Vec2 u_dir, SampledWavelengths& w, Sampler& sampler, PathStats& stats,
              SampledSpectrum* L) const {
@@ -137,10 +144,12 @@ class OnePassPathIntegrator final : public OnePassIntegrator {
     const Bsdf& bsdf = *si.shape->bsdf;
     const bool varies = points.bsdf_varies(shape);
     std::vector<DeltaLobes> lobes;
-    if (varies)
-      for (int k = 0; k < n; ++k) lobes.push_back(points.bsdf(k, shape).sample_delta_lobes(si, wi, u_dir, w));
-    else
+    if (varies) {
+      lobes.resize(size_t(n));
+      bsdf.sample_delta_lobes_for_each(points.bsdfs(shape), n, si, wi, u_dir, w, lobes.data());
+    } else {
       lobes.push_back(bsdf.sample_delta_lobes(si, wi, u_dir, w));
+    }
     std::vector<SampledSpectrum> branch_beta(static_cast<size_t>(n)), branch_L(static_cast<size_t>(n)),
         split_L(static_cast<size_t>(n), SampledSpectrum(0.0f));
     for (int b = 0; b < 2; ++b) {
@@ -401,14 +410,18 @@ class OnePassPathIntegrator final : public OnePassIntegrator {
     // integrator does (eval_and_sample evaluates before it samples).
     light_f.varies = true;
     light_f.per_point.assign(size_t(n), SampledSpectrum(0.0f));
-    if (wo_light) {
+    const Bsdf& reference = points.bsdf(0, shape);
+    // Per thread, reused from vertex to vertex; summed in the order of the points.
+    thread_local std::vector<float> pdfs;
+    pdfs.resize(size_t(n));
+    const auto mean_pdf = [&] {
       double pdf_sum = 0;
-      for (int k = 0; k < n; ++k) {
-        const Bsdf& b = points.bsdf(k, shape);
-        light_f.per_point[size_t(k)] = b.eval(si, wi, *wo_light, w);
-        pdf_sum += b.pdf(si, wi, *wo_light, w);
-      }
-      *pdf_light = float(pdf_sum / n);
+      for (int k = 0; k < n; ++k) pdf_sum += pdfs[size_t(k)];
+      return float(pdf_sum / n);
+    };
+    if (wo_light) {
+      reference.eval_pdf_for_each(points.bsdfs(shape), n, si, wi, *wo_light, w, light_f.per_point.data(), pdfs.data());
+      *pdf_light = mean_pdf();
     }
     w = wj;
     weight.varies = true;
@@ -422,14 +435,9 @@ class OnePassPathIntegrator final : public OnePassIntegrator {
       bs->pdf = probability;
       return bs;
     }
-    double pdf_sum = 0;
     weight.per_point.assign(size_t(n), SampledSpectrum(0.0f));
-    for (int k = 0; k < n; ++k) {
-      const Bsdf& b = points.bsdf(k, shape);
-      weight.per_point[size_t(k)] = b.eval(si, wi, bs->wo, w);
-      pdf_sum += b.pdf(si, wi, bs->wo, w);
-    }
-    const float pdf = float(pdf_sum / n);
+    reference.eval_pdf_for_each(points.bsdfs(shape), n, si, wi, bs->wo, w, weight.per_point.data(), pdfs.data());
+    const float pdf = mean_pdf();
     if (!(pdf > 0)) return std::nullopt;
     for (SampledSpectrum& v : weight.per_point) v *= 1.0f / pdf;
     bs->pdf = pdf;

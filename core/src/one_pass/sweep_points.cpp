@@ -24,6 +24,8 @@ SweepPoints::SweepPoints(const Scene& scene, std::vector<PointMaterials> points)
       throw std::invalid_argument("SweepPoints: a point's materials do not match the scene's shapes and emitters");
   for (size_t i = 0; i < shapes; ++i) {
     shape_index_[scene.shapes()[i].get()] = int(i);
+    shape_bsdfs_.emplace_back();
+    for (const PointMaterials& p : points_) shape_bsdfs_.back().push_back(p.shape_bsdfs[i].get());
     // A point shares an object with point 0 where its material is the same (OnePassSweep).
     bsdf_varies_.push_back(any_differs(points_, i, &PointMaterials::shape_bsdfs));
     shape_emitter_varies_.push_back(any_differs(points_, i, &PointMaterials::shape_emitters));

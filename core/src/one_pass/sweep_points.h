@@ -33,11 +33,14 @@ class SweepPoints {
   bool any_varies() const { return any_varies_; }
 
   const Bsdf& bsdf(int point, int shape) const { return *points_[point].shape_bsdfs[shape]; }
+  // Every point's BSDF of `shape`, by point (for Bsdf's batch calls, sample_for_each and kin).
+  const Bsdf* const* bsdfs(int shape) const { return shape_bsdfs_[shape].data(); }
   const Emitter& shape_emitter(int point, int shape) const { return *points_[point].shape_emitters[shape]; }
   const Emitter& emitter(int point, int emitter) const { return *points_[point].emitters[emitter]; }
 
  private:
   std::vector<PointMaterials> points_;
+  std::vector<std::vector<const Bsdf*>> shape_bsdfs_;  // [shape][point]
   std::unordered_map<const Shape*, int> shape_index_;
   std::unordered_map<const Emitter*, int> emitter_index_;
   std::vector<bool> bsdf_varies_, shape_emitter_varies_, emitter_varies_;

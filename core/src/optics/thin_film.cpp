@@ -245,27 +245,39 @@ RealChannelLanes prepare_real(D4 y0, D4 y1, D4 y2) {
           kLanesTolerance2 * (P * P)};
 }
 
-PolarizedRTLanes lossless_lanes(const LaneSetup& L) {
-  const D4 film_n_cos = lanes::sqrt(L.film_radicand.re);
-  const D4 substrate_n_cos = lanes::sqrt(L.substrate_radicand.re);
+// What the lossless film's thicknesses share: N cosθ in the film and substrate and the cleared
+// Fresnel products of both polarisations.
+struct LosslessFilm {
+  D4 film_n_cos, substrate_n_cos;
+  RealChannelLanes ch[2];
+};
+
+[[gnu::always_inline]] inline LosslessFilm prepare_lossless(const LaneSetup& L) {
+  LosslessFilm F;
+  F.film_n_cos = lanes::sqrt(L.film_radicand.re);
+  F.substrate_n_cos = lanes::sqrt(L.substrate_radicand.re);
   // p, with every admittance times the real s = n₀ n₁² n₂² > 0.
   const D4 n1_2 = L.film_n2.re, n2_2 = L.substrate_n2.re;
-  const RealChannelLanes ch[2] = {
-      prepare_real(L.n_cos0, film_n_cos, substrate_n_cos),
-      prepare_real(L.c0 * (n1_2 * n2_2), L.eta0 * (film_n_cos * n2_2), L.eta0 * (substrate_n_cos * n1_2))};
+  F.ch[0] = prepare_real(L.n_cos0, F.film_n_cos, F.substrate_n_cos);
+  F.ch[1] = prepare_real(L.c0 * (n1_2 * n2_2), L.eta0 * (F.film_n_cos * n2_2), L.eta0 * (F.substrate_n_cos * n1_2));
+  return F;
+}
+
+// The film at the thickness in L (d_over_lambda, kd): the phase and the Airy sum.
+[[gnu::always_inline]] inline PolarizedRTLanes lossless_lanes(const LaneSetup& L, const LosslessFilm& F) {
   // 2δ = 4π (d/λ) N₁cosθ₁ is 8 (d/λ) N₁cosθ₁ quarter turns (8× is exact).
   D4 sin_2delta, cos_2delta;
-  lanes::sincos_quarter_turns_unbounded(8.0 * L.d_over_lambda * film_n_cos, sin_2delta, cos_2delta);
+  lanes::sincos_quarter_turns_unbounded(8.0 * L.d_over_lambda * F.film_n_cos, sin_2delta, cos_2delta);
   // |x + y e^{2iδ}|² with real x, y: (x + y cos 2δ)² + (y sin 2δ)², not expanded, whose
   // rounding would grow with the square of the cancellation in a near 0/0 denominator.
   D4 num2[2], den2[2], T_numerator[2], near_singular[2];
   for (int c = 0; c < 2; ++c) {
-    const D4 den_re = ch[c].P + ch[c].Q * cos_2delta, den_im = ch[c].Q * sin_2delta;
-    const D4 num_re = ch[c].U + ch[c].V * cos_2delta, num_im = ch[c].V * sin_2delta;
+    const D4 den_re = F.ch[c].P + F.ch[c].Q * cos_2delta, den_im = F.ch[c].Q * sin_2delta;
+    const D4 num_re = F.ch[c].U + F.ch[c].V * cos_2delta, num_im = F.ch[c].V * sin_2delta;
     den2[c] = den_re * den_re + den_im * den_im;
     num2[c] = num_re * num_re + num_im * num_im;
-    T_numerator[c] = ch[c].T_numerator;
-    near_singular[c] = ch[c].near_singular;
+    T_numerator[c] = F.ch[c].T_numerator;
+    near_singular[c] = F.ch[c].near_singular;
   }
   PolarizedRTLanes out;
   M4 singular_s, singular_p;
@@ -273,7 +285,7 @@ PolarizedRTLanes lossless_lanes(const LaneSetup& L) {
                singular_p);
   if (lanes::any(singular_s | singular_p)) {
     const D4 zero = lanes::broadcast(0.0);
-    matrix_form_lanes(L, {film_n_cos, zero}, {substrate_n_cos, zero}, singular_s, singular_p, out);
+    matrix_form_lanes(L, {F.film_n_cos, zero}, {F.substrate_n_cos, zero}, singular_s, singular_p, out);
   }
   return out;
 }
@@ -290,60 +302,68 @@ ComplexChannelLanes prepare_complex(C4 y0, C4 y1, C4 y2, D4 T_numerator) {
           kLanesTolerance2 * lanes::norm(a) * lanes::norm(b)};
 }
 
-[[gnu::noinline]] PolarizedRTLanes complex_lanes(const LaneSetup& L) {
+// What the general film's thicknesses share (as LosslessFilm).
+struct ComplexFilm {
   C4 film_n_cos, substrate_n_cos;
-  sqrt_upper_pair(L.film_radicand, L.substrate_radicand, film_n_cos, substrate_n_cos);
-  const D4 film_n_cos2 = lanes::norm(film_n_cos);
+  ComplexChannelLanes ch[2];
+};
+
+[[gnu::always_inline]] inline ComplexFilm prepare_complex_film(const LaneSetup& L) {
+  ComplexFilm F;
+  sqrt_upper_pair(L.film_radicand, L.substrate_radicand, F.film_n_cos, F.substrate_n_cos);
+  const D4 film_n_cos2 = lanes::norm(F.film_n_cos);
   const D4 zero = lanes::broadcast(0.0);
   // p, with every admittance times s = n₀N₁²N₂² (above).
   const D4 Re_y2_conj_n2 =
-      substrate_n_cos.re * L.substrate_n2.re + substrate_n_cos.im * L.substrate_n2.im;
-  const ComplexChannelLanes ch[2] = {
-      prepare_complex({L.n_cos0, zero}, film_n_cos, substrate_n_cos,
-                      16.0 * L.n_cos0 * substrate_n_cos.re * film_n_cos2),
-      prepare_complex(L.c0 * (L.film_n2 * L.substrate_n2), L.eta0 * (film_n_cos * L.substrate_n2),
-                      L.eta0 * (substrate_n_cos * L.film_n2),
-                      16.0 * L.c0 * (L.eta0 * L.eta0 * L.eta0) * Re_y2_conj_n2 * film_n_cos2 *
-                          lanes::norm(L.film_n2) * lanes::norm(L.substrate_n2))};
+      F.substrate_n_cos.re * L.substrate_n2.re + F.substrate_n_cos.im * L.substrate_n2.im;
+  F.ch[0] = prepare_complex({L.n_cos0, zero}, F.film_n_cos, F.substrate_n_cos,
+                            16.0 * L.n_cos0 * F.substrate_n_cos.re * film_n_cos2);
+  F.ch[1] = prepare_complex(L.c0 * (L.film_n2 * L.substrate_n2), L.eta0 * (F.film_n_cos * L.substrate_n2),
+                            L.eta0 * (F.substrate_n_cos * L.film_n2),
+                            16.0 * L.c0 * (L.eta0 * L.eta0 * L.eta0) * Re_y2_conj_n2 * film_n_cos2 *
+                                lanes::norm(L.film_n2) * lanes::norm(L.substrate_n2));
+  return F;
+}
+
+[[gnu::always_inline]] inline PolarizedRTLanes complex_lanes(const LaneSetup& L, const ComplexFilm& F) {
   // e^{iδ}, δ = k₀d N₁cosθ₁ (Im δ ≥ 0, so |e^{iδ}| ≤ 1).
-  const C4 delta = L.kd * film_n_cos;
+  const C4 delta = L.kd * F.film_n_cos;
   D4 sin_delta, cos_delta;
-  lanes::sincos_quarter_turns_unbounded(4.0 * L.d_over_lambda * film_n_cos.re, sin_delta, cos_delta);
+  lanes::sincos_quarter_turns_unbounded(4.0 * L.d_over_lambda * F.film_n_cos.re, sin_delta, cos_delta);
   const D4 magnitude =
       lanes::any(delta.im != 0.0) ? lanes::exp_nonpositive(-delta.im) : lanes::broadcast(1.0);
   const C4 e_i_delta{magnitude * cos_delta, magnitude * sin_delta};
   const C4 e_2i_delta = e_i_delta * e_i_delta;
   D4 num2[2], den2[2], T_numerator[2], near_singular[2];
   for (int c = 0; c < 2; ++c) {
-    den2[c] = lanes::norm(ch[c].P + ch[c].Q * e_2i_delta);
-    num2[c] = lanes::norm(ch[c].U + ch[c].V * e_2i_delta);
-    T_numerator[c] = ch[c].T_numerator;
-    near_singular[c] = ch[c].near_singular;
+    den2[c] = lanes::norm(F.ch[c].P + F.ch[c].Q * e_2i_delta);
+    num2[c] = lanes::norm(F.ch[c].U + F.ch[c].V * e_2i_delta);
+    T_numerator[c] = F.ch[c].T_numerator;
+    near_singular[c] = F.ch[c].near_singular;
   }
   PolarizedRTLanes out;
   M4 singular_s, singular_p;
   powers_lanes(num2, den2, T_numerator, near_singular, lanes::norm(e_i_delta), out, singular_s,
                singular_p);
   if (lanes::any(singular_s | singular_p))
-    matrix_form_lanes(L, film_n_cos, substrate_n_cos, singular_s, singular_p, out);
+    matrix_form_lanes(L, F.film_n_cos, F.substrate_n_cos, singular_s, singular_p, out);
   return out;
+}
+
+[[gnu::noinline]] PolarizedRTLanes complex_lanes(const LaneSetup& L) {
+  return complex_lanes(L, prepare_complex_film(L));
 }
 
 }  // namespace
 
 namespace {
 
-// The body of both entry points, inlined into each (the struct one is used by the tests and
-// benches, the register one by the renderer).
-[[gnu::always_inline]] inline PolarizedRTLanes evaluate_lanes(D4 cos_theta_i, D4 eta_ambient, D4 film_n,
-                                                              D4 film_k, D4 thickness_nm, D4 substrate_n,
-                                                              D4 substrate_k, D4 wavelength_nm) {
-  LaneSetup L;
+// Everything of LaneSetup but the thickness; true when some lane needs complex admittances.
+[[gnu::always_inline]] inline bool setup_lanes(D4 cos_theta_i, D4 eta_ambient, D4 film_n, D4 film_k,
+                                               D4 substrate_n, D4 substrate_k, LaneSetup& L) {
   L.c0 = lanes::clamp_cos(cos_theta_i);
   L.eta0 = eta_ambient;
   L.n_cos0 = L.eta0 * L.c0;
-  L.d_over_lambda = thickness_nm / wavelength_nm;
-  L.kd = optics_detail::kTwoPi<double> * L.d_over_lambda;
   const C4 film{film_n, film_k};
   const C4 substrate{substrate_n, substrate_k};
   L.film_n2 = film * film;
@@ -352,10 +372,45 @@ namespace {
   L.substrate_radicand = lanes::n_cos_theta_squared(substrate, L.eta0, L.n_cos0);
   const M4 complex = (L.film_radicand.im != 0.0) | (L.substrate_radicand.im != 0.0) |
                      (L.film_radicand.re <= 0.0) | (L.substrate_radicand.re <= 0.0);
-  return lanes::any(complex) ? complex_lanes(L) : lossless_lanes(L);
+  return lanes::any(complex);
+}
+
+[[gnu::always_inline]] inline void set_thickness(D4 thickness_nm, D4 wavelength_nm, LaneSetup& L) {
+  L.d_over_lambda = thickness_nm / wavelength_nm;
+  L.kd = optics_detail::kTwoPi<double> * L.d_over_lambda;
+}
+
+// The body of both entry points, inlined into each (the struct one is used by the tests and
+// benches, the register one by the renderer).
+[[gnu::always_inline]] inline PolarizedRTLanes evaluate_lanes(D4 cos_theta_i, D4 eta_ambient, D4 film_n,
+                                                              D4 film_k, D4 thickness_nm, D4 substrate_n,
+                                                              D4 substrate_k, D4 wavelength_nm) {
+  LaneSetup L;
+  set_thickness(thickness_nm, wavelength_nm, L);
+  const bool complex = setup_lanes(cos_theta_i, eta_ambient, film_n, film_k, substrate_n, substrate_k, L);
+  return complex ? complex_lanes(L) : lossless_lanes(L, prepare_lossless(L));
 }
 
 }  // namespace
+
+void airy_film_lanes_thicknesses(D4 cos_theta_i, D4 eta_ambient, D4 film_n, D4 film_k, D4 substrate_n,
+                                 D4 substrate_k, D4 wavelength_nm, const double* thickness_nm, int count,
+                                 PolarizedRTLanes* out) {
+  LaneSetup L;
+  if (setup_lanes(cos_theta_i, eta_ambient, film_n, film_k, substrate_n, substrate_k, L)) {
+    const ComplexFilm F = prepare_complex_film(L);
+    for (int j = 0; j < count; ++j) {
+      set_thickness(lanes::broadcast(thickness_nm[j]), wavelength_nm, L);
+      out[j] = complex_lanes(L, F);
+    }
+    return;
+  }
+  const LosslessFilm F = prepare_lossless(L);
+  for (int j = 0; j < count; ++j) {
+    set_thickness(lanes::broadcast(thickness_nm[j]), wavelength_nm, L);
+    out[j] = lossless_lanes(L, F);
+  }
+}
 
 PolarizedRTLanes airy_film_lanes(D4 cos_theta_i, D4 eta_ambient, D4 film_n, D4 film_k, D4 thickness_nm,
                                  D4 substrate_n, D4 substrate_k, D4 wavelength_nm) {
