@@ -263,8 +263,10 @@ struct LosslessFilm {
   return F;
 }
 
-// The film at the thickness in L (d_over_lambda, kd): the phase and the Airy sum.
-[[gnu::always_inline]] inline PolarizedRTLanes lossless_lanes(const LaneSetup& L, const LosslessFilm& F) {
+// The film at the thickness in L (d_over_lambda, kd): the phase and the Airy sum, into `out`
+// (written in place: a returned copy of the four-wide stores, read back wider, stalls the
+// store-to-load forwarding of the batch's loop).
+[[gnu::always_inline]] inline void lossless_lanes(const LaneSetup& L, const LosslessFilm& F, PolarizedRTLanes& out) {
   // 2δ = 4π (d/λ) N₁cosθ₁ is 8 (d/λ) N₁cosθ₁ quarter turns (8× is exact).
   D4 sin_2delta, cos_2delta;
   lanes::sincos_quarter_turns_unbounded(8.0 * L.d_over_lambda * F.film_n_cos, sin_2delta, cos_2delta);
@@ -279,7 +281,6 @@ struct LosslessFilm {
     T_numerator[c] = F.ch[c].T_numerator;
     near_singular[c] = F.ch[c].near_singular;
   }
-  PolarizedRTLanes out;
   M4 singular_s, singular_p;
   powers_lanes(num2, den2, T_numerator, near_singular, lanes::broadcast(1.0), out, singular_s,
                singular_p);
@@ -287,7 +288,6 @@ struct LosslessFilm {
     const D4 zero = lanes::broadcast(0.0);
     matrix_form_lanes(L, {F.film_n_cos, zero}, {F.substrate_n_cos, zero}, singular_s, singular_p, out);
   }
-  return out;
 }
 
 // ---- general: complex admittances
@@ -325,7 +325,7 @@ struct ComplexFilm {
   return F;
 }
 
-[[gnu::always_inline]] inline PolarizedRTLanes complex_lanes(const LaneSetup& L, const ComplexFilm& F) {
+[[gnu::always_inline]] inline void complex_lanes(const LaneSetup& L, const ComplexFilm& F, PolarizedRTLanes& out) {
   // e^{iδ}, δ = k₀d N₁cosθ₁ (Im δ ≥ 0, so |e^{iδ}| ≤ 1).
   const C4 delta = L.kd * F.film_n_cos;
   D4 sin_delta, cos_delta;
@@ -341,17 +341,17 @@ struct ComplexFilm {
     T_numerator[c] = F.ch[c].T_numerator;
     near_singular[c] = F.ch[c].near_singular;
   }
-  PolarizedRTLanes out;
   M4 singular_s, singular_p;
   powers_lanes(num2, den2, T_numerator, near_singular, lanes::norm(e_i_delta), out, singular_s,
                singular_p);
   if (lanes::any(singular_s | singular_p))
     matrix_form_lanes(L, F.film_n_cos, F.substrate_n_cos, singular_s, singular_p, out);
-  return out;
 }
 
 [[gnu::noinline]] PolarizedRTLanes complex_lanes(const LaneSetup& L) {
-  return complex_lanes(L, prepare_complex_film(L));
+  PolarizedRTLanes out;
+  complex_lanes(L, prepare_complex_film(L), out);
+  return out;
 }
 
 }  // namespace
@@ -388,7 +388,10 @@ namespace {
   LaneSetup L;
   set_thickness(thickness_nm, wavelength_nm, L);
   const bool complex = setup_lanes(cos_theta_i, eta_ambient, film_n, film_k, substrate_n, substrate_k, L);
-  return complex ? complex_lanes(L) : lossless_lanes(L, prepare_lossless(L));
+  if (complex) return complex_lanes(L);
+  PolarizedRTLanes out;
+  lossless_lanes(L, prepare_lossless(L), out);
+  return out;
 }
 
 }  // namespace
@@ -401,14 +404,14 @@ void airy_film_lanes_thicknesses(D4 cos_theta_i, D4 eta_ambient, D4 film_n, D4 f
     const ComplexFilm F = prepare_complex_film(L);
     for (int j = 0; j < count; ++j) {
       set_thickness(lanes::broadcast(thickness_nm[j]), wavelength_nm, L);
-      out[j] = complex_lanes(L, F);
+      complex_lanes(L, F, out[j]);
     }
     return;
   }
   const LosslessFilm F = prepare_lossless(L);
   for (int j = 0; j < count; ++j) {
     set_thickness(lanes::broadcast(thickness_nm[j]), wavelength_nm, L);
-    out[j] = lossless_lanes(L, F);
+    lossless_lanes(L, F, out[j]);
   }
 }
 
