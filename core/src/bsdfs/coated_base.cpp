@@ -98,12 +98,41 @@ class ThinWalledBsdf final : public Bsdf {
     return film;
   }
 
+  // True when every point is a thin-walled film in the same non-dispersive ambient.
+  static bool same_constant_ambient(const Bsdf* const* points, int n) {
+    for (int k = 0; k < n; ++k) {
+      if (typeid(*points[k]) != typeid(ThinWalledBsdf)) return false;
+      const auto& b = static_cast<const ThinWalledBsdf&>(*points[k]);
+      const auto& lead = static_cast<const ThinWalledBsdf&>(*points[0]);
+      if (b.ambient_->dispersive() || b.constant_ambient_ != lead.constant_ambient_) return false;
+    }
+    return true;
+  }
+
   // film_at of every point that is a thin-walled film, all terms at once: visit(k, film) with
   // null where there is none; other(k) for the points of another class.
   template <class Visit, class Other>
   static void films_for_each(const Bsdf* const* points, int n, const SurfaceInteraction& si, Vec3 wi,
                              const SampledWavelengths& w, Visit&& visit, Other&& other) {
     const float cos_i = signed_cos(wi);
+    if (std::isfinite(cos_i) && same_constant_ambient(points, n)) {
+      // The sweep's usual case: all the terms go to the first one's eval_for_each as they are.
+      const ThinWalledBsdf& lead = static_cast<const ThinWalledBsdf&>(*points[0]);
+      const SampledSpectrum n_ambient(lead.constant_ambient_);
+      constexpr int kChunk = 32;
+      const FresnelTerm* terms[kChunk];
+      FresnelRT rt[kChunk];
+      for (int start = 0; start < n; start += kChunk) {
+        const int m = std::min(kChunk, n - start);
+        for (int j = 0; j < m; ++j) terms[j] = static_cast<const ThinWalledBsdf*>(points[start + j])->term_.get();
+        lead.term_->eval_for_each(terms, m, cos_i, n_ambient, SampledSpectrum(0.0f), w, si, rt);
+        for (int j = 0; j < m; ++j) {
+          const std::optional<Film> film = film_of(rt[j], w);
+          visit(start + j, film ? &*film : nullptr);
+        }
+      }
+      return;
+    }
     const auto film_point = [&](int k) { return typeid(*points[k]) == typeid(ThinWalledBsdf); };
     for_each_fresnel(
         n, si,
