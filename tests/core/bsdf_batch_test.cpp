@@ -31,11 +31,8 @@ namespace {
 using test::bsdf_from;
 using test::direction_at;
 
-std::string num(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.9g", v);
-  return b;
-}
+// Exact for the thicknesses used (multiples of 1 nm).
+std::string num(double v) { return std::to_string(v); }
 
 // ------------------------------------------------------------------------- bitwise comparison
 
