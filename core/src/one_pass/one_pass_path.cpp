@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "integrators/light_sampling.h"
+#include "integrators/packet_paths.h"
 #include "integrators/path_terms.h"
 #include "one_pass/one_pass_integrator.h"
 #include "one_pass/sweep_points.h"
@@ -44,10 +45,12 @@ class OnePassPathIntegrator final : public OnePassIntegrator {
     const int n = points.count();
     std::vector<SampledSpectrum> beta(static_cast<size_t>(n), SampledSpectrum(1.0f));
     for (int k = 0; k < n; ++k) L[k] = SampledSpectrum(0.0f);
+    bool varied = false;
     PathState path;
     path.ray = camera_ray;
     path.prev_p = camera_ray.o;
     path.beta = beta.data();
+    path.varied = &varied;
     trace(scene, points, path, w, sampler, stats, L);
   }
 
@@ -64,6 +67,9 @@ class OnePassPathIntegrator final : public OnePassIntegrator {
     int medium_shape = -1;
     int depth = 1;
     bool may_split = true;
+    // Set once anything that differs between points has touched the path (or a branch of it):
+    // until then every point's radiance is the same.
+    bool* varied = nullptr;
   };
 
   // Per-point factors of one event: `common` when the material is the same at every point,
@@ -83,6 +89,7 @@ class OnePassPathIntegrator final : public OnePassIntegrator {
 
   bool advance(PathState& p, int n, const SurfaceInteraction& si, const Bsdf& bsdf, const BsdfSample& bs,
                const Weights& weight, int shape, Sampler& sampler) const {
+    if (weight.varies) *p.varied = true;
     for (int k = 0; k < n; ++k) p.beta[k] *= weight[k];
     p.eta_scale *= bs.eta * bs.eta;
     if ((bs.lobe & (kBsdfDeltaTransmission | kBsdfGlossyTransmission)) && bsdf.interior_sigma_a())
@@ -193,6 +200,7 @@ class OnePassPathIntegrator final : public OnePassIntegrator {
       for (int k = 0; k < n; ++k) L[k] += p.beta[k] * Le * weight;
       return;
     }
+    *p.varied = true;
     for (int k = 0; k < n; ++k) {
       const SampledSpectrum Le = emitted(k);
       if (!Le.is_black()) L[k] += p.beta[k] * Le * weight;
@@ -207,6 +215,7 @@ class OnePassPathIntegrator final : public OnePassIntegrator {
       for (int k = 0; k < n; ++k) p.beta[k] *= tr;
       return;
     }
+    *p.varied = true;
     for (int k = 0; k < n; ++k) p.beta[k] *= transmittance(*points.bsdf(k, s).interior_sigma_a(), w, t);
   }
 
@@ -218,10 +227,30 @@ class OnePassPathIntegrator final : public OnePassIntegrator {
     bool pending = false;
   };
 
-  // Scratch space of one path's vertex, kept between vertices to avoid allocations.
+  // Scratch space of one path, kept between its vertices to avoid allocations and repeated work.
   struct Scratch {
     Weights bsdf_weight, light_f;
     std::vector<SampledSpectrum> light_radiance;
+    // Emitter e's uniform radiance at point k (Emitter::uniform_radiance) at the path's
+    // wavelengths, computed when first needed: a path keeps its wavelengths (terminating the
+    // secondary ones changes their pdfs, not where they are).
+    std::vector<SampledSpectrum> radiance;
+    std::vector<signed char> radiance_known;  // 0 not yet, 1 known, -1 not uniform
+
+    void start_path(const SweepPoints& points, const Scene& scene) {
+      radiance_known.assign(scene.emitters().size() * size_t(points.count()), 0);
+      radiance.resize(radiance_known.size());
+    }
+    const SampledSpectrum* uniform_radiance(const SweepPoints& points, int e, int k, const SampledWavelengths& w) {
+      const size_t i = size_t(e) * size_t(points.count()) + size_t(k);
+      if (radiance_known.size() <= i) return nullptr;
+      if (radiance_known[i] == 0) {
+        const auto r = points.emitter(k, e).uniform_radiance(w);
+        radiance_known[i] = r ? 1 : -1;
+        if (r) radiance[i] = *r;
+      }
+      return radiance_known[i] > 0 ? &radiance[i] : nullptr;
+    }
   };
 
   // PathIntegrator::shade for every point: adds what the vertex sees to each L_k, prepares the
@@ -255,8 +284,17 @@ class OnePassPathIntegrator final : public OnePassIntegrator {
       const Emitter& emitter = *si->shape->emitter;
       float weight = 1.0f;
       if (!p.prev_delta) weight = power_heuristic(p.prev_bsdf_pdf, emitter.pdf(p.prev_p, &*si, p.ray.d) * choice_pdf);
-      add_emission(p, n, points.shape_emitter_varies(shape),
-                   [&](int k) { return points.shape_emitter(k, shape).eval_surface(*si, -p.ray.d, w); }, weight, L);
+      // Point 0's value says whether the surface emits this way at all (the side); where every
+      // point's emitter is uniform, the others take their cached radiance.
+      const SampledSpectrum Le0 = emitter.eval_surface(*si, -p.ray.d, w);
+      const int e = points.shape_emitter_varies(shape) ? points.emitter_index(&emitter) : -1;
+      add_emission(p, n, e >= 0,
+                   [&](int k) {
+                     if (k == 0 || Le0.is_black()) return Le0;
+                     if (const SampledSpectrum* r = scratch.uniform_radiance(points, e, k, w)) return *r;
+                     return points.shape_emitter(k, shape).eval_surface(*si, -p.ray.d, w);
+                   },
+                   weight, L);
     }
 
     if (p.depth >= max_depth_ || !si->shape->bsdf) return false;
@@ -269,6 +307,7 @@ class OnePassPathIntegrator final : public OnePassIntegrator {
     const float u_lobe = sampler.get_1d();
     const Vec2 u_dir = sampler.get_2d();
     if (p.may_split && !bsdf.has_smooth() && bsdf.split_delta_lobes()) {
+      if (varies) *p.varied = true;
       split(scene, points, p, *si, shape, wi, u_dir, w, sampler, stats, L);
       return false;
     }
@@ -293,6 +332,7 @@ class OnePassPathIntegrator final : public OnePassIntegrator {
       bs = v.sample;
       if (bs) bsdf_weight.varies = false, bsdf_weight.common = bs->weight;
     } else {
+      *p.varied = true;
       bs = sample_mixture(points, shape, *si, wi, ls ? &wo_light : nullptr, u_lobe, u_dir, w, light_f, &pdf_light,
                           bsdf_weight);
       for (int k = 0; k < n && light_black; ++k) light_black = light_f[k].is_black();
@@ -303,12 +343,18 @@ class OnePassPathIntegrator final : public OnePassIntegrator {
       const float weight = ls->sample.is_delta ? 1.0f : power_heuristic(ls->pdf, pdf_light);
       const int e = int(ls->index);
       const bool emitter_varies = points.emitter_varies(e);
+      if (emitter_varies || light_f.varies || (p.medium_shape >= 0 && points.bsdf_varies(p.medium_shape)))
+        *p.varied = true;
       scratch.light_radiance.resize(size_t(n));
       for (int k = 0; k < n; ++k) {
         SampledSpectrum radiance = ls->sample.radiance;
         if (emitter_varies && k > 0) {
-          const auto s = points.emitter(k, e).sample(si->p, u_light, w);
-          radiance = s ? s->radiance : SampledSpectrum(0.0f);
+          if (const SampledSpectrum* r = scratch.uniform_radiance(points, e, k, w)) {
+            radiance = *r;
+          } else {
+            const auto s = points.emitter(k, e).sample(si->p, u_light, w);
+            radiance = s ? s->radiance : SampledSpectrum(0.0f);
+          }
         }
         scratch.light_radiance[size_t(k)] = radiance;
       }
@@ -334,6 +380,7 @@ class OnePassPathIntegrator final : public OnePassIntegrator {
              PathStats& stats, SampledSpectrum* L) const {
     const int n = points.count();
     Scratch scratch;
+    scratch.start_path(points, scene);
     PendingLight light;
     for (bool alive = true; alive;) {
       const auto si = scene.intersect(p.ray);
@@ -350,46 +397,36 @@ class OnePassPathIntegrator final : public OnePassIntegrator {
   // their rays and shadow rays are traced as Embree packets, exactly as the path integrator
   // traces them.
   void Li_packet(const Scene& scene, const SweepPoints& points, const Ray* camera_rays, SampledWavelengths* w,
-                 Sampler* const* samplers, int count, SampledSpectrum* L, PathStats& stats) const override {
+                 Sampler* const* samplers, int count, SampledSpectrum* L, bool* same, PathStats& stats) const override {
     const int n = points.count();
+    bool varied[kRayPacketSize] = {};
     std::vector<SampledSpectrum> beta(size_t(kRayPacketSize) * n, SampledSpectrum(1.0f));
     PathState p[kRayPacketSize];
-    Ray rays[kRayPacketSize], shadow_rays[kRayPacketSize];
-    bool alive[kRayPacketSize] = {}, shadowed[kRayPacketSize] = {};
-    std::optional<SurfaceInteraction> hits[kRayPacketSize];
+    Ray rays[kRayPacketSize];
     PendingLight lights[kRayPacketSize];
     Scratch scratch[kRayPacketSize];
-    int alive_count = 0;
     for (int i = 0; i < count; ++i) {
       p[i].ray = rays[i] = camera_rays[i];
       p[i].prev_p = camera_rays[i].o;
       p[i].beta = beta.data() + size_t(i) * n;
+      p[i].varied = &varied[i];
+      scratch[i].start_path(points, scene);
       for (int k = 0; k < n; ++k) L[size_t(i) * n + k] = SampledSpectrum(0.0f);
-      alive[i] = true;
-      ++alive_count;
     }
-    while (alive_count > 0) {
-      scene.intersect_packet(rays, alive, hits);
-      bool any_light = false, testing[kRayPacketSize] = {};
-      for (int i = 0; i < count; ++i) {
-        if (!alive[i]) continue;
-        ++stats.rays;
-        lights[i].pending = false;
-        alive[i] = shade(scene, points, p[i], hits[i], w[i], *samplers[i], stats, L + size_t(i) * n, lights[i],
-                         scratch[i]);
-        if (!alive[i]) --alive_count;
-        rays[i] = p[i].ray;
-        if (lights[i].pending) {
-          shadow_rays[i] = lights[i].shadow_ray;
-          testing[i] = any_light = true;
-        }
-      }
-      if (!any_light) continue;
-      scene.occluded_packet(shadow_rays, testing, shadowed);
-      for (int i = 0; i < count; ++i)
-        if (testing[i] && !shadowed[i])
+    trace_packet(
+        scene, count, rays, stats,
+        [&](int i, const std::optional<SurfaceInteraction>& hit, Ray& next, std::optional<Ray>& shadow) {
+          lights[i].pending = false;
+          const bool alive =
+              shade(scene, points, p[i], hit, w[i], *samplers[i], stats, L + size_t(i) * n, lights[i], scratch[i]);
+          next = p[i].ray;
+          if (lights[i].pending) shadow = lights[i].shadow_ray;
+          return alive;
+        },
+        [&](int i) {
           for (int k = 0; k < n; ++k) L[size_t(i) * n + k] += lights[i].Ld[size_t(k)];
-    }
+        });
+    for (int i = 0; i < count; ++i) same[i] = !varied[i];
   }
 
  private:
