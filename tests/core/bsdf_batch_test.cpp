@@ -259,6 +259,31 @@ TEST(BsdfBatch, MultilayerIsExact) {
       0, 600, 100));
 }
 
+// DeltaLobes' contract (bsdf.h): each slot is what sample() returns with the lobe number that
+// picks that lobe, as Bsdf's default computes it; the films that evaluate both lobes at once
+// (thin-walled, coated dielectric) must give the same bits.
+TEST(BsdfBatch, DeltaLobesAreTwoSamples) {
+  const Points p = points_from({thin_walled(0), thin_walled(640), thin_walled(1200, R"(<float name="film_k" value="0.05"/>)"),
+                                film_over(0, kGlass), film_over(480, kGlass), film_over(950, kFlint)});
+  long mismatches = 0, calls = 0;
+  for (const Bsdf* b : p.ptrs)
+    for (const SampledWavelengths& w : wavelength_sets())
+      for (double theta : kAngles)
+        for (bool below : {false, true}) {
+          const SurfaceInteraction si{};
+          const Vec3 wi = direction_at(theta, 75.0, below);
+          const Vec2 u2(0.3f, 0.6f);
+          const DeltaLobes both = b->sample_delta_lobes(si, wi, u2, w);
+          DeltaLobes two;
+          two.reflection_w = two.transmission_w = w;
+          two.reflection = b->sample(si, wi, DeltaLobes::kReflectionU, u2, two.reflection_w);
+          two.transmission = b->sample(si, wi, DeltaLobes::kTransmissionU, u2, two.transmission_w);
+          ++calls;
+          if (!same_bits(both, two)) ++mismatches;
+        }
+  EXPECT_EQ(mismatches, 0) << "of " << calls;
+}
+
 // The control: the same grid with the points' own calls taken in the other order sees the
 // thickness differ, so a batch that mixed up its points could not pass.
 TEST(BsdfBatch, ComparisonSeesSwappedPoints) {
