@@ -9,6 +9,7 @@
 #include <tbb/task_arena.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -86,12 +87,31 @@ class TaskRenderer {
   TaskRenderer(const Plan& plan, const std::string& plan_dir)
       : plan_(plan), dir_(plan_dir), results_(plan_results_dir(plan_dir)), host_(host_name()) {}
 
-  // Renders the points one at a time, each through render_point() as the service renders its
-  // points. This is the seam for the one-pass sweep: points that differ only in spectral values
-  // can share one set of paths, and then this loop hands such a group to one render and writes
-  // each point's files and record as render_one() does.
-  void render(const std::vector<const PlanPoint*>& points) {
-    for (const PlanPoint* p : points) render_one(*p);
+  // Renders the task's points that are not done (`todo`, among `all`, the task's points). When
+  // the task's points qualify for one pass (spectra/one_pass_sweep.h) and the plan does not ask
+  // for them one by one, the whole task renders in one pass and the points of `todo` are
+  // written: a point's image depends on the points it shared its paths with, so a rerun
+  // renders the same group and writes the same bytes an uninterrupted run would have.
+  // Otherwise each point renders through render_point(), as the service renders its points.
+  void render(const std::vector<const PlanPoint*>& all, const std::vector<const PlanPoint*>& todo) {
+    if (todo.empty()) return;
+    if (all.size() > 1 && !plan_.settings.point_by_point()) {
+      std::vector<service::SweepPoint> parameters;
+      for (const PlanPoint* p : all) parameters.push_back(p->parameters);
+      const auto t0 = std::chrono::steady_clock::now();
+      const std::string scene = (fs::path(plan_scene_dir(dir_)) / plan_.scene).string();
+      std::unique_ptr<OnePassSweep> sweep =
+          service::prepare_one_pass(scene, plan_scene_dir(dir_), parameters, plan_.settings, InputLimits{}, nullptr);
+      if (sweep->decision().one_pass) {
+        std::optional<std::vector<service::RenderedPoint>> rendered = service::render_one_pass(*sweep, plan_.settings, nullptr, {});
+        if (!rendered) throw std::runtime_error("the one-pass render stopped before its images were complete");
+        const double share = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / all.size();
+        for (size_t i = 0; i < all.size(); ++i)
+          if (std::find(todo.begin(), todo.end(), all[i]) != todo.end()) write_point(*all[i], (*rendered)[i], share);
+        return;
+      }
+    }
+    for (const PlanPoint* p : todo) render_one(*p);
   }
 
  private:
@@ -101,14 +121,21 @@ class TaskRenderer {
     std::optional<service::RenderedPoint> r = service::render_point(
         scenes_, scene, plan_scene_dir(dir_), p.parameters, plan_.settings, InputLimits{}, nullptr);
     if (!r) throw std::runtime_error("point " + std::to_string(p.index) + " stopped before its image was complete");
+    write_point(p, *r, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+
+  // The point's files, then its record. `seconds`: its load, build and render (its share of a
+  // one-pass render); the writing is added.
+  void write_point(const PlanPoint& p, const service::RenderedPoint& r, double seconds) {
+    const auto t0 = std::chrono::steady_clock::now();
     PointRecord record;
     record.index = p.index;
     record.task = p.task;
     record.parameters = p.parameters;
-    record.reused_geometry = r->reused_geometry;
-    record.render_seconds = r->result.stats.seconds;
-    write_files(p, *r, record);
-    record.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    record.reused_geometry = r.reused_geometry;
+    record.render_seconds = r.result.stats.seconds;
+    write_files(p, r, record);
+    record.seconds = seconds + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     record.host = host_;
     service::write_file_atomically(record_path(dir_, p), record_json(record), temp_name(p.stem() + ".json"));
     std::printf("point %u (%s): %.3f s\n", p.index, point_label(p.parameters).c_str(), record.seconds);
@@ -161,7 +188,7 @@ int sweep_run_command(int argc, char** argv) {
   tbb::task_arena arena(o.threads > 0 ? o.threads : tbb::task_arena::automatic);
   TaskRenderer renderer(plan, o.plan_dir);
   try {
-    arena.execute([&] { renderer.render(todo); });
+    arena.execute([&] { renderer.render(plan.points_of_task(uint32_t(o.task)), todo); });
   } catch (const SceneError& e) {
     throw SweepInputError(e.what());
   }

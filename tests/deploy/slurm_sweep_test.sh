@@ -104,7 +104,8 @@ wait_for 30 "node $node idle" node_idle || skip "the node did not become idle wi
 
 # --- plan: 16 points in 8 tasks
 plan="$work/plan"
-"$spectra" sweep plan "$scene" --sweep temperature=2000:9500:500 --spp 256 --points-per-task 2 -o "$plan" ||
+# One by one (--point-by-point): the test kills a task between its two points.
+"$spectra" sweep plan "$scene" --sweep temperature=2000:9500:500 --spp 256 --points-per-task 2 --point-by-point -o "$plan" ||
   fail "sweep plan"
 cp -a "$plan" "$work/plan_uninterrupted"
 
