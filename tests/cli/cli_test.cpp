@@ -187,6 +187,11 @@ TEST(Cli, InfoRejectsUnusedParameter) {
 
 }  // namespace
 
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
 // `render --sweep`: a sweep on this machine, in one pass where the points differ only in
 // material values, with what `submit` writes.
 TEST(CliRenderSweep, AOnePointSweepIsTheStandaloneRenderBitForBit) {
@@ -208,8 +213,7 @@ TEST(CliRenderSweep, AMaterialSweepRunsInOnePassAndWritesWhatSubmitWrites) {
   EXPECT_NE(r.output.find("3 points in one pass"), std::string::npos) << r.output;
   for (const char* f : {"thickness=0.exr", "thickness=300.png", "thickness=600.exr", "contact_sheet.png"})
     EXPECT_TRUE(std::filesystem::exists(dir + "/" + f)) << f;
-  std::ifstream in(dir + "/manifest.json");
-  const std::string manifest((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string manifest = read_text(dir + "/manifest.json");
   EXPECT_NE(manifest.find("\"one_pass\": true"), std::string::npos) << manifest;
   EXPECT_NE(manifest.find("\"file\": \"thickness=300.exr\""), std::string::npos) << manifest;
 }
@@ -220,8 +224,7 @@ TEST(CliRenderSweep, AGeometrySweepFallsBackAndSaysWhy) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("point by point: point 1 changes more than BSDF and emitter values"), std::string::npos)
       << r.output;
-  std::ifstream in(dir + "/manifest.json");
-  const std::string manifest((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string manifest = read_text(dir + "/manifest.json");
   EXPECT_NE(manifest.find("\"one_pass\": false"), std::string::npos) << manifest;
 }
 
