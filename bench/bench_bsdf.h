@@ -6,14 +6,14 @@
 #include <string>
 #include <vector>
 
-#include "spectra/bsdf.h"
+#include "spectra/bsdfs/bsdf.h"
 #include "spectra/bsdfs/conductor.h"
 #include "spectra/bsdfs/dielectric.h"
 #include "spectra/bsdfs/multilayer.h"
 #include "spectra/bsdfs/roughconductor.h"
 #include "spectra/bsdfs/roughdielectric.h"
 #include "spectra/bsdfs/thinfilm.h"
-#include "spectra/scene_description.h"
+#include "spectra/scene/scene_description.h"
 
 namespace spectra::bench {
 

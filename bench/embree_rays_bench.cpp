@@ -4,11 +4,11 @@
 //    reports its rays/s per thread, by wall clock and by process CPU time.
 // 2. Records a set of rays of the kind a path tracer traces: camera rays, then at each hit a
 //    shadow ray towards a point sampled on a randomly chosen emitter and a cosine-weighted
-//    bounce, to `--depth` segments (our Scene finds the hits).
+//    bounce, to `--depth` segments (our RenderScene finds the hits).
 // 3. Traces that set again, on one thread, through
-//      - Scene::intersect / Scene::occluded (Embree plus our hit completion),
+//      - RenderScene::intersect / RenderScene::occluded (Embree plus our hit completion),
 //      - bare rtcIntersect1 / rtcOccluded1 on a scene of its own built here from the same
-//        triangles (the same build quality as Scene),
+//        triangles (the same build quality as RenderScene),
 //      - rtcIntersect8 / rtcOccluded8 and rtcIntersect16 / rtcOccluded16 packets of 8 and 16
 //        consecutive rays, and
 //      - rtcIntersect1M / rtcOccluded1M streams,
@@ -33,11 +33,11 @@
 #include <vector>
 
 #include "bench_timing.h"
-#include "spectra/render.h"
-#include "spectra/scene.h"
-#include "spectra/scene_builder.h"
-#include "spectra/scene_description.h"
-#include "spectra/warp.h"
+#include "spectra/render/render.h"
+#include "spectra/render/render_scene.h"
+#include "spectra/render/scene_builder.h"
+#include "spectra/scene/scene_description.h"
+#include "spectra/math/warp.h"
 
 using namespace spectra;
 
@@ -54,7 +54,7 @@ double process_cpu_seconds() {
   return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
 }
 
-RaySet record_rays(const Scene& scene, int camera_samples, int depth) {
+RaySet record_rays(const RenderScene& scene, int camera_samples, int depth) {
   RaySet set;
   std::mt19937 rng(12345);
   std::uniform_real_distribution<float> uni(0.0f, 0.99999994f);
@@ -82,11 +82,11 @@ RaySet record_rays(const Scene& scene, int camera_samples, int depth) {
   return set;
 }
 
-// An Embree scene of the scene's triangles, built as Scene builds its own.
+// An Embree scene of the scene's triangles, built as RenderScene builds its own.
 struct BareScene {
   RTCDevice device = rtcNewDevice(nullptr);
   RTCScene scene = rtcNewScene(device);
-  explicit BareScene(const Scene& ours) {
+  explicit BareScene(const RenderScene& ours) {
     rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_HIGH);
     for (const auto& shape : ours.shapes()) {
       const TriangleMesh* mesh = shape->mesh();
@@ -213,7 +213,7 @@ int main(int argc, char** argv) {
     } else if (!a.empty() && a[0] != '-') scene_path = a;
     else { std::fprintf(stderr, "embree_rays_bench: unknown option %s\n", a.c_str()); return 2; }
   }
-  std::unique_ptr<Scene> scene;
+  std::unique_ptr<RenderScene> scene;
   try {
     scene = build_scene(load_scene_description(scene_path, defines));
   } catch (const std::exception& e) {
@@ -337,7 +337,7 @@ int main(int argc, char** argv) {
   std::printf("  recorded: %zu closest-hit rays, %zu shadow rays (%.0f%% shadow), one thread, median of %d\n", nc,
               ns, 100 * shadow_share, repeats);
   std::printf("  %-34s %8s %8s %12s\n", "route", "ns/ray", "ns/shad", "Mrays/s mix");
-  std::printf("  %-34s %8.1f %8.1f %12.2f\n", "Scene::intersect / occluded", ours_closest, ours_shadow,
+  std::printf("  %-34s %8.1f %8.1f %12.2f\n", "RenderScene::intersect / occluded", ours_closest, ours_shadow,
               mix_rate(ours_closest, ours_shadow));
   std::printf("  %-34s %8.1f %8.1f %12.2f\n", "bare rtcIntersect1 / rtcOccluded1", bare_closest, bare_shadow,
               bare_rate);

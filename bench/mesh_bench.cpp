@@ -13,10 +13,10 @@
 #include <vector>
 
 #include "spectra/bsdfs/diffuse.h"
-#include "spectra/integrator.h"
-#include "spectra/mesh.h"
-#include "spectra/render.h"
-#include "spectra/scene.h"
+#include "spectra/render/integrator.h"
+#include "spectra/shapes/mesh.h"
+#include "spectra/render/render.h"
+#include "spectra/render/render_scene.h"
 
 using namespace spectra;
 
@@ -77,7 +77,7 @@ int main(int argc, char** argv) {
     TriangleMesh m = load_ply(path);
     load_s.push_back(seconds_since(t0));
 
-    Scene scene;
+    RenderScene scene;
     auto shape = make_mesh_shape(std::move(m), false, false, "terrain");
     shape->bsdf = make_diffuse_bsdf(make_uniform_spectrum(0.6f));
     scene.add_shape(std::move(shape));

@@ -23,10 +23,10 @@
 #include <vector>
 
 #include "rel_mse.h"
-#include "spectra/image.h"
-#include "spectra/one_pass_sweep.h"
-#include "spectra/render.h"
-#include "spectra/scene_builder.h"
+#include "spectra/render/image.h"
+#include "spectra/render/one_pass_sweep.h"
+#include "spectra/render/render.h"
+#include "spectra/render/scene_builder.h"
 
 using namespace spectra;
 using Clock = std::chrono::steady_clock;

@@ -1,7 +1,7 @@
 // Float against double for the thin-film optics: the error of each precision against a long
 // double evaluation over a grid of hard cases, and the cost of one evaluation (ns) next to the
 // plain Fresnel terms the BSDFs use today. Prints the tables quoted in bench/README.md and
-// spectra/thin_film.h. Not a test: it asserts nothing.
+// spectra/optics/airy_film.h. Not a test: it asserts nothing.
 //
 //   cmake -S . -B build-bench -G Ninja -DCMAKE_BUILD_TYPE=Release
 //   cmake --build build-bench --target optics_precision_bench && build-bench/bench/optics_precision_bench
@@ -14,10 +14,10 @@
 #include <vector>
 
 #include "bench_timing.h"
-#include "spectra/complex_fresnel.h"
-#include "spectra/fresnel.h"
-#include "spectra/multilayer.h"
-#include "spectra/thin_film.h"
+#include "spectra/optics/complex_fresnel.h"
+#include "spectra/optics/fresnel.h"
+#include "spectra/optics/transfer_matrix_stack.h"
+#include "spectra/optics/airy_film.h"
 
 namespace {
 
@@ -86,7 +86,7 @@ void precision() {
     const std::complex<LD> film(c.film), sub(c.substrate);
     const auto ref = airy_film(LD(c.cos_theta), LD(c.eta_ambient), film, LD(c.thickness_nm), sub,
                                LD(c.wavelength_nm));
-    const FilmLayer<LD> layer{film, LD(c.thickness_nm)};
+    const OpticalLayer<LD> layer{film, LD(c.thickness_nm)};
     const auto ref_matrix = multilayer(LD(c.cos_theta), LD(c.eta_ambient), &layer, 1, sub,
                                        LD(c.wavelength_nm));
     const auto d = airy_film(c.cos_theta, c.eta_ambient, c.film, c.thickness_nm, c.substrate,
@@ -163,13 +163,13 @@ void stack_precision() {
           for (auto sub : substrates)
             for (double c : cosines)
               for (double lambda : {360.0, 450.0, 550.0, 650.0, 830.0}) {
-                std::vector<FilmLayer<double>> d(count);
+                std::vector<OpticalLayer<double>> d(count);
                 for (int j = 0; j < count; ++j)
-                  d[j] = j % 2 ? FilmLayer<double>{{1.46, 0}, 94}
-                               : FilmLayer<double>{{2.35, absorbing ? 0.02 : 0.0}, 58};
+                  d[j] = j % 2 ? OpticalLayer<double>{{1.46, 0}, 94}
+                               : OpticalLayer<double>{{2.35, absorbing ? 0.02 : 0.0}, 58};
                 d[count / 2] = {var, 300};
-                std::vector<FilmLayer<LD>> ld;
-                std::vector<FilmLayer<float>> f;
+                std::vector<OpticalLayer<LD>> ld;
+                std::vector<OpticalLayer<float>> f;
                 std::vector<MultilayerLanesLayer> lanes(count);
                 for (int j = 0; j < count; ++j) {
                   ld.push_back({std::complex<LD>(d[j].ior), LD(d[j].thickness_nm)});
@@ -349,11 +349,11 @@ void cost_round(int n, const std::vector<float>& cosines, const std::vector<floa
                      .R());
   });
   time_it("multilayer float, 1 layer", n, [&](int i) {
-    const FilmLayer<float> layer{{film_n[i], 0.0f}, thickness[i]};
+    const OpticalLayer<float> layer{{film_n[i], 0.0f}, thickness[i]};
     return multilayer(cosines[i], 1.0f, &layer, 1, {1.5f, 0.0f}, lambda[i]).R();
   });
   time_it("multilayer float, 5 layers", n, [&](int i) {
-    const FilmLayer<float> layers[5] = {{{film_n[i], 0.0f}, thickness[i]},
+    const OpticalLayer<float> layers[5] = {{{film_n[i], 0.0f}, thickness[i]},
                                         {{2.4f, 0.0f}, 57.0f},
                                         {{1.46f, 0.0f}, 94.0f},
                                         {{2.4f, 0.0f}, 57.0f},
@@ -361,7 +361,7 @@ void cost_round(int n, const std::vector<float>& cosines, const std::vector<floa
     return multilayer(cosines[i], 1.0f, layers, 5, {1.5f, 0.0f}, lambda[i]).R();
   });
   time_it("TransferMatrixStack double, 5 layers: prepare + 4 wavelengths", n, [&](int i) {
-    const FilmLayer<double> layers[5] = {{{double(film_n[i]), 0.0}, double(thickness[i])},
+    const OpticalLayer<double> layers[5] = {{{double(film_n[i]), 0.0}, double(thickness[i])},
                                          {{2.4, 0.0}, 57.0},
                                          {{1.46, 0.0}, 94.0},
                                          {{2.4, 0.0}, 57.0},
@@ -372,7 +372,7 @@ void cost_round(int n, const std::vector<float>& cosines, const std::vector<floa
     return float(sum);
   });
   time_it("multilayer double, 5 layers", n, [&](int i) {
-    const FilmLayer<double> layers[5] = {{{double(film_n[i]), 0.0}, double(thickness[i])},
+    const OpticalLayer<double> layers[5] = {{{double(film_n[i]), 0.0}, double(thickness[i])},
                                          {{2.4, 0.0}, 57.0},
                                          {{1.46, 0.0}, 94.0},
                                          {{2.4, 0.0}, 57.0},
@@ -384,10 +384,10 @@ void cost_round(int n, const std::vector<float>& cosines, const std::vector<floa
   // float calls, as the BSDF made them) and with multilayer_lanes (filling the lane input
   // included, as the BSDF does for a dispersive stack).
   const auto bragg_float = [&](int i, int count, float k) {
-    FilmLayer<float> layers[14];
+    OpticalLayer<float> layers[14];
     for (int j = 0; j < count; ++j)
-      layers[j] = j % 2 ? FilmLayer<float>{{1.46f, 0.0f}, 94.0f}
-                        : FilmLayer<float>{{2.35f, k}, 58.0f};
+      layers[j] = j % 2 ? OpticalLayer<float>{{1.46f, 0.0f}, 94.0f}
+                        : OpticalLayer<float>{{2.35f, k}, 58.0f};
     layers[0] = {{film_n[i], k}, thickness[i]};
     float sum = 0;
     for (int w = 0; w < 4; ++w)

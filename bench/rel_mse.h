@@ -2,7 +2,7 @@
 // relMSE of an image against a reference: mean over pixels and channels of (x − r)² / (r² + ε),
 // ε = 1e-2 keeps black pixels from dominating (the convention of Rousselle et al. 2011 and of
 // bench/exr_error.py).
-#include "spectra/image.h"
+#include "spectra/render/image.h"
 
 inline double rel_mse(const spectra::RgbImage& img, const spectra::RgbImage& ref) {
   double s = 0;

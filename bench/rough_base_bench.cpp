@@ -17,7 +17,7 @@
 
 #include "bench_bsdf.h"
 #include "bench_timing.h"
-#include "spectra/scene_error.h"
+#include "spectra/scene/scene_error.h"
 
 using namespace spectra;
 

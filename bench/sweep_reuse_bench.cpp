@@ -14,10 +14,10 @@
 #include <fstream>
 #include <string>
 
-#include "spectra/render.h"
-#include "spectra/scene.h"
-#include "spectra/scene_builder.h"
-#include "spectra/scene_description.h"
+#include "spectra/render/render.h"
+#include "spectra/render/render_scene.h"
+#include "spectra/render/scene_builder.h"
+#include "spectra/scene/scene_description.h"
 
 using namespace spectra;
 using Clock = std::chrono::steady_clock;
@@ -95,7 +95,7 @@ int main(int argc, char** argv) {
   }
   {
     const auto t0 = Clock::now();
-    std::unique_ptr<Scene> scene;
+    std::unique_ptr<RenderScene> scene;
     for (int i = 0; i < points; ++i) {
       const auto s0 = Clock::now();
       const SceneDescription desc = load_scene_description(scene_path, {{"temperature", temperature(i)}});

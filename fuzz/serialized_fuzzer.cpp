@@ -6,7 +6,7 @@
 
 #include "fuzz_folder.h"
 #include "mesh_checks.h"
-#include "spectra/mesh.h"
+#include "spectra/shapes/mesh.h"
 #include "temp_folder.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

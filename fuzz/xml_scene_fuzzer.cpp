@@ -6,9 +6,9 @@
 #include <cstdint>
 
 #include "scene_bundle.h"
-#include "spectra/scene_builder.h"
-#include "spectra/scene_description.h"
-#include "spectra/scene_files.h"
+#include "spectra/render/scene_builder.h"
+#include "spectra/scene/scene_description.h"
+#include "spectra/scene/scene_files.h"
 #include "temp_folder.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

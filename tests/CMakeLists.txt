@@ -1,5 +1,5 @@
 # One GoogleTest binary per suite file. A suite is named after the source file it tests
-# (scene_builder_test.cpp for core/src/scene_builder.cpp) or, when it checks a property across
+# (scene_builder_test.cpp for core/src/render/scene_builder.cpp) or, when it checks a property across
 # files, after that property (bsdf_reciprocity_test, showcase_golden_test).
 set(SPECTRA_SLOW_TESTS cbox_regression_test showcase_scenes_test showcase_golden_test peer_image_test
     flat_film_render_test one_pass_sweep_test)

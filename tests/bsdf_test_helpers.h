@@ -10,9 +10,9 @@
 #include <type_traits>
 #include <vector>
 
-#include "spectra/bsdf.h"
-#include "spectra/scene_description.h"
-#include "spectra/vector.h"
+#include "spectra/bsdfs/bsdf.h"
+#include "spectra/scene/scene_description.h"
+#include "spectra/math/vector.h"
 
 namespace spectra::test {
 

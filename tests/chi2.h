@@ -32,7 +32,7 @@
 #include <string>
 #include <vector>
 
-#include "spectra/vector.h"
+#include "spectra/math/vector.h"
 
 namespace spectra::test {
 

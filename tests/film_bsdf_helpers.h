@@ -9,7 +9,7 @@
 #include <string>
 
 #include "bsdf_test_helpers.h"
-#include "spectra/bsdf.h"
+#include "spectra/bsdfs/bsdf.h"
 #include "spectra/bsdfs/conductor.h"
 #include "spectra/bsdfs/dielectric.h"
 #include "spectra/bsdfs/multilayer.h"

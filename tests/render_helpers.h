@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "spectra/image.h"
-#include "spectra/render.h"
-#include "spectra/scene_builder.h"
-#include "spectra/scene_description.h"
+#include "spectra/render/image.h"
+#include "spectra/render/render.h"
+#include "spectra/render/scene_builder.h"
+#include "spectra/scene/scene_description.h"
 
 namespace spectra::test {
 

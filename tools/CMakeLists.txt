@@ -3,7 +3,7 @@
 # rgb2spec_opt fits the Jakob & Hanika 2019 RGB-to-spectrum coefficient table for linear sRGB
 # (see tools/rgb2spec_opt.cpp). A custom command runs it at build time and the table is embedded
 # into spectra_core with the assembler's .incbin (rgb2spec_table.S.in), read by
-# core/src/rgb_to_spectrum.cpp. SPECTRA_RGB2SPEC_TABLE names a pre-generated table to embed instead.
+# core/src/color/rgb_to_spectrum.cpp. SPECTRA_RGB2SPEC_TABLE names a pre-generated table to embed instead.
 #
 # This directory is added after core/ (it attaches the table to spectra_core, which needs
 # CMake >= 3.13 for target_link_libraries across directories).

@@ -16,7 +16,7 @@
 // change fastest.
 //
 // Output file (host byte order, little-endian on our targets; read by
-// core/src/rgb_to_spectrum.cpp):
+// core/src/color/rgb_to_spectrum.cpp):
 //   char[8]  magic "SPRGB2S\0"
 //   uint32   format version (1)
 //   uint32   res
@@ -130,7 +130,7 @@ Observer load_observer(const std::string& cmf_path, const std::string& d65_path)
                                " is not at " + std::to_string(int(kLambdaMinNm) + k) + " nm");
 
   // D65 is tabulated at 5 nm (CIE practice: interpolate linearly). Our CIE table ends at 780 nm;
-  // the last value is held beyond it, as core/src/cie.cpp does, so both agree exactly.
+  // the last value is held beyond it, as core/src/color/cie.cpp does, so both agree exactly.
   auto d65_at = [&](double lambda_nm) {
     const auto& r = d65.rows;
     if (lambda_nm <= r.front()[0]) return r.front()[1];
@@ -177,7 +177,7 @@ Observer load_observer(const std::string& cmf_path, const std::string& d65_path)
 
 // ---- Colour science -----------------------------------------------------------------------------
 
-// IEC 61966-2-1: XYZ → linear sRGB, the same constants as core/src/cie.cpp. The fit targets the
+// IEC 61966-2-1: XYZ → linear sRGB, the same constants as core/src/color/cie.cpp. The fit targets the
 // XYZ that this matrix maps to the cell's RGB, so that the library's film reads the RGB back.
 constexpr Mat3d kXyzToSrgb = {{{3.2404542, -1.5371385, -0.4985314},
                                {-0.9692660, 1.8760108, 0.0415560},

@@ -32,7 +32,7 @@ XYZ = sum(R * D65 * cmf) / sum(D65 * ybar) so that R = 1 gives Y = 1.
 
 `sky` writes the reference of tests/core/flat_film_render_test.cpp, which renders the same two
 films as flat rectangles under a uniform white sky, <rgb name="radiance" value="1, 1, 1"/>. What
-the renderer emits for that sky (core/src/rgb_to_spectrum.cpp, RgbIlluminantSpectrum): scale =
+the renderer emits for that sky (core/src/color/rgb_to_spectrum.cpp, RgbIlluminantSpectrum): scale =
 2 max(rgb) = 2, and the exact grey rgb/scale = (0.5, 0.5, 0.5) upsamples to the constant
 polynomial c0 = c1 = 0, c2 = S^-1(0.5) = 0, i.e. the flat spectrum sigmoid(0) = 0.5, so
 S(lambda) = 2 * 0.5 * D65(lambda) * integral(ybar) / integral(D65 ybar): CIE D65 (5 nm table,

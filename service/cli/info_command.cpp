@@ -5,10 +5,10 @@
 #include "cli_args.h"
 #include "commands.h"
 #include "server/sweep.h"
-#include "spectra/integrator.h"
-#include "spectra/one_pass_sweep.h"
-#include "spectra/scene_builder.h"
-#include "spectra/scene_description.h"
+#include "spectra/render/integrator.h"
+#include "spectra/render/one_pass_sweep.h"
+#include "spectra/render/scene_builder.h"
+#include "spectra/scene/scene_description.h"
 #include "submit_sweep.h"
 
 namespace spectra::cli {

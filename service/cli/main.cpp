@@ -7,7 +7,7 @@
 #include "cli_args.h"
 #include "commands.h"
 #include "root_hint.h"
-#include "spectra/scene_error.h"
+#include "spectra/scene/scene_error.h"
 
 namespace {
 

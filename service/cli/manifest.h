@@ -40,7 +40,7 @@ struct Manifest {
   std::optional<uint64_t> seed;
   std::string combine = "grid";  // "grid" or "zip"
   std::string contact_sheet;     // empty when none was written
-  // Whether every point came from one pass over shared paths (spectra/one_pass_sweep.h), and
+  // Whether every point came from one pass over shared paths (spectra/render/one_pass_sweep.h), and
   // why or why not; written as "one_pass" and "one_pass_reason" when set.
   std::optional<bool> one_pass;
   std::string one_pass_reason;

@@ -1,5 +1,5 @@
 // `spectra optics`: reflectance and transmittance of a layer stack, as CSV, from the same
-// functions the renderer uses (spectra/thin_film.h, spectra/multilayer.h), in double precision.
+// functions the renderer uses (spectra/optics/airy_film.h, spectra/optics/transfer_matrix_stack.h), in double precision.
 //
 //   spectra optics --ambient N --layer N[,K]:THICKNESS_NM [--layer ...] --substrate N[,K]
 //                  --angle DEG --lambda START:STOP:STEP
@@ -24,8 +24,8 @@
 
 #include "cli_args.h"
 #include "commands.h"
-#include "spectra/multilayer.h"
-#include "spectra/thin_film.h"
+#include "spectra/optics/transfer_matrix_stack.h"
+#include "spectra/optics/airy_film.h"
 
 namespace spectra::cli {
 namespace {
@@ -56,7 +56,7 @@ std::complex<double> parse_index(const std::string& flag, const std::string& tex
   return {n, k};
 }
 
-FilmLayer<double> parse_layer(const std::string& text) {
+OpticalLayer<double> parse_layer(const std::string& text) {
   const size_t colon = text.rfind(':');
   if (colon == std::string::npos)
     throw UsageError("--layer '" + text + "': expected N[,K]:THICKNESS_NM");
@@ -109,7 +109,7 @@ int optics_command(int argc, char** argv) {
   double ambient = 1.0, angle = 0.0;
   bool have_ambient = false, have_angle = false, have_substrate = false, have_lambda = false;
   std::complex<double> substrate;
-  std::vector<FilmLayer<double>> layers;
+  std::vector<OpticalLayer<double>> layers;
   WavelengthRange range{};
   while (!args.done()) {
     const std::string a = args.next();

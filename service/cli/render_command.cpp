@@ -9,11 +9,11 @@
 #include "progress_bar.h"
 #include "render_sweep.h"
 #include "server/render_record.h"
-#include "spectra/film.h"
-#include "spectra/image.h"
-#include "spectra/render.h"
-#include "spectra/scene_builder.h"
-#include "spectra/scene_description.h"
+#include "spectra/render/film.h"
+#include "spectra/render/image.h"
+#include "spectra/render/render.h"
+#include "spectra/render/scene_builder.h"
+#include "spectra/scene/scene_description.h"
 
 namespace spectra::cli {
 

@@ -13,9 +13,9 @@
 #include "server/sha256.h"
 #include "server/text_file.h"
 #include "server/sweep.h"
-#include "spectra/image.h"
-#include "spectra/one_pass_sweep.h"
-#include "spectra/scene_builder.h"
+#include "spectra/render/image.h"
+#include "spectra/render/one_pass_sweep.h"
+#include "spectra/render/scene_builder.h"
 #include "sweep_summary.h"
 
 namespace spectra::cli {

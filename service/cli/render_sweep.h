@@ -2,7 +2,7 @@
 // `spectra render SCENE --sweep ... -o DIR`: a sweep rendered on this machine, without a server.
 // It writes what `spectra submit` writes (one EXR and PNG per point, named by their values,
 // manifest.json and contact_sheet.png) and renders every point in one pass when the points
-// differ only in BSDF and emitter values (spectra/one_pass_sweep.h), else point by point
+// differ only in BSDF and emitter values (spectra/render/one_pass_sweep.h), else point by point
 // reusing the geometry where it does not change. The manifest says which, and why.
 #include <cstdint>
 #include <map>
@@ -11,7 +11,7 @@
 
 #include "cli_args.h"
 #include "output_file.h"
-#include "spectra/render.h"
+#include "spectra/render/render.h"
 #include "submit_sweep.h"
 
 namespace spectra::cli {

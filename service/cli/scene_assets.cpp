@@ -4,8 +4,8 @@
 #include <set>
 
 #include "root_hint.h"
-#include "spectra/scene_description.h"
-#include "spectra/scene_files.h"
+#include "spectra/scene/scene_description.h"
+#include "spectra/scene/scene_files.h"
 
 namespace spectra::cli {
 

@@ -1,6 +1,6 @@
 #pragma once
 // The files `spectra submit` uploads with a scene: every file the scene references (included XML,
-// meshes, textures, spectrum files; spectra/scene_files.h), each under its path relative to the
+// meshes, textures, spectrum files; spectra/scene/scene_files.h), each under its path relative to the
 // scene's folder, which is the name the server stores it under in the job's upload folder.
 #include <map>
 #include <stdexcept>

@@ -22,7 +22,7 @@
 #include "server/point_render.h"
 #include "server/render_record.h"
 #include "server/sha256.h"
-#include "spectra/scene_error.h"
+#include "spectra/scene/scene_error.h"
 #include "sweep_command.h"
 #include "sweep_plan.h"
 #include "sweep_results.h"
@@ -88,7 +88,7 @@ class TaskRenderer {
       : plan_(plan), dir_(plan_dir), results_(plan_results_dir(plan_dir)), host_(host_name()) {}
 
   // Renders the task's points that are not done (`todo`, among `all`, the task's points). When
-  // the task's points qualify for one pass (spectra/one_pass_sweep.h) and the plan does not ask
+  // the task's points qualify for one pass (spectra/render/one_pass_sweep.h) and the plan does not ask
   // for them one by one, the whole task renders in one pass and the points of `todo` are
   // written: a point's image depends on the points it shared its paths with, so a rerun
   // renders the same group and writes the same bytes an uninterrupted run would have.

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "spectra/input_limits.h"
+#include "spectra/scene/input_limits.h"
 
 namespace spectra::service {
 

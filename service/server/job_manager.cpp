@@ -11,14 +11,14 @@
 
 #include "server/point_render.h"
 #include "server/release_memory.h"
-#include "spectra/one_pass_sweep.h"
+#include "spectra/render/one_pass_sweep.h"
 #include "server/render_record.h"
 #include "server/scene_request.h"
 #include "server/service_error.h"
 #include "server/sweep.h"
 #include "server/sweep_validation.h"
-#include "spectra/scene.h"
-#include "spectra/scene_description.h"
+#include "spectra/render/render_scene.h"
+#include "spectra/scene/scene_description.h"
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
@@ -532,7 +532,7 @@ std::optional<RenderedPoint> JobManager::render_job_point(Job& job, uint32_t ind
   const auto budget_end = job.started + std::chrono::duration_cast<Clock::duration>(
                                             std::chrono::duration<double>(budget > 0 ? budget : 0));
   PointHooks hooks;
-  hooks.check_scene = [&](const Scene& scene) { check_scene_limits(scene, s, options_.limits); };
+  hooks.check_scene = [&](const RenderScene& scene) { check_scene_limits(scene, s, options_.limits); };
   hooks.progress = [&](int done, int total) {
     if (budget > 0 && Clock::now() > budget_end && !job.budget_exceeded.exchange(true)) job.cancel.cancel();
     std::lock_guard<std::mutex> lock(mutex_);

@@ -3,8 +3,8 @@
 #include <algorithm>
 
 #include "server/scene_request.h"
-#include "spectra/film.h"
-#include "spectra/image.h"
+#include "spectra/render/film.h"
+#include "spectra/render/image.h"
 
 namespace spectra::service {
 
@@ -57,7 +57,7 @@ std::optional<RenderedPoint> render_point(SceneReuse& scenes, const std::string&
   } catch (const Cancelled&) {
     return std::nullopt;
   }
-  Scene& scene = scenes.scene();
+  RenderScene& scene = scenes.scene();
   if (hooks.check_scene) hooks.check_scene(scene);
   if (stopped()) return std::nullopt;
   select_film_outputs(scene.film, settings);

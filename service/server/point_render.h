@@ -17,9 +17,9 @@
 #include "server/scene_reuse.h"
 #include "server/service_limits.h"
 #include "server/sweep.h"
-#include "spectra/cancel_token.h"
-#include "spectra/one_pass_sweep.h"
-#include "spectra/render.h"
+#include "spectra/scene/cancel_token.h"
+#include "spectra/render/one_pass_sweep.h"
+#include "spectra/render/render.h"
 #include "spectra/v1/render.pb.h"
 
 namespace spectra::service {
@@ -38,7 +38,7 @@ struct RenderedPoint {
 
 struct PointHooks {
   // Between the steps, with the scene built (the service checks its limits here); may throw.
-  std::function<void(const Scene&)> check_scene;
+  std::function<void(const RenderScene&)> check_scene;
   ProgressCallback progress;  // per finished tile, from worker threads
 };
 
@@ -52,7 +52,7 @@ std::optional<RenderedPoint> render_point(SceneReuse& scenes, const std::string&
                                           const CancelToken* cancel, const PointHooks& hooks = {});
 
 // The points of a sweep prepared to render in one pass: every point's description loaded as
-// render_point loads it, then OnePassSweep (spectra/one_pass_sweep.h) built, with the film's
+// render_point loads it, then OnePassSweep (spectra/render/one_pass_sweep.h) built, with the film's
 // outputs set. Its decision() says whether they qualify. SceneError, and Cancelled.
 std::unique_ptr<OnePassSweep> prepare_one_pass(const std::string& scene_path, const std::string& sandbox_dir,
                                                const std::vector<SweepPoint>& points,

@@ -17,7 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "spectra/render.h"
+#include "spectra/render/render.h"
 
 namespace spectra::service {
 

@@ -145,7 +145,7 @@ ServiceError scene_refusal(std::string message) {
   return invalid_argument(message);
 }
 
-void check_scene_limits(const Scene& scene, const v1::RenderSettings& settings, const ServiceLimits& limits) {
+void check_scene_limits(const RenderScene& scene, const v1::RenderSettings& settings, const ServiceLimits& limits) {
   const uint32_t side = uint32_t(std::max(scene.film.width, scene.film.height));
   if (side > limits.max_resolution)
     throw resource_exhausted(limit_message("the scene's film resolution side", side, limits.max_resolution,

@@ -7,8 +7,8 @@
 #include "server/service_error.h"
 #include "server/service_limits.h"
 #include "server/sweep.h"
-#include "spectra/scene.h"
-#include "spectra/scene_description.h"
+#include "spectra/render/render_scene.h"
+#include "spectra/scene/scene_description.h"
 #include "spectra/v1/render.pb.h"
 
 namespace spectra::service {
@@ -35,7 +35,7 @@ SceneDescription load_point_description(const std::string& scene_path, const std
 // over one of the server's input limits, else INVALID_ARGUMENT.
 ServiceError scene_refusal(std::string message);
 // The built scene's resolution and sample count against the limits.
-void check_scene_limits(const Scene& scene, const v1::RenderSettings& settings, const ServiceLimits& limits);
+void check_scene_limits(const RenderScene& scene, const v1::RenderSettings& settings, const ServiceLimits& limits);
 // "thickness_nm=350, temperature=4000"
 std::string describe_point(const SweepPoint& point);
 

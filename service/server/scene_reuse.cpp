@@ -1,6 +1,6 @@
 #include "server/scene_reuse.h"
 
-#include "spectra/scene_builder.h"
+#include "spectra/render/scene_builder.h"
 
 namespace spectra::service {
 

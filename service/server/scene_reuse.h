@@ -4,9 +4,9 @@
 // materials and emitters; any other point builds afresh, after the old BVH is freed.
 #include <memory>
 
-#include "spectra/cancel_token.h"
-#include "spectra/scene.h"
-#include "spectra/scene_description.h"
+#include "spectra/scene/cancel_token.h"
+#include "spectra/render/render_scene.h"
+#include "spectra/scene/scene_description.h"
 
 namespace spectra::service {
 
@@ -18,7 +18,7 @@ class SceneReuse {
   // then nothing is kept.
   bool prepare(const SceneDescription& desc, const CancelToken* cancel = nullptr);
 
-  Scene& scene() { return *scene_; }
+  RenderScene& scene() { return *scene_; }
   bool empty() const { return !scene_; }
   void release() { scene_.reset(); }
   // Takes over the last scene that validating a sweep built, so that the first point need not
@@ -26,7 +26,7 @@ class SceneReuse {
   void adopt_validated(SceneReuse&& validated);
 
  private:
-  std::unique_ptr<Scene> scene_;
+  std::unique_ptr<RenderScene> scene_;
   bool from_a_point_ = false;
 };
 

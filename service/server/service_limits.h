@@ -3,7 +3,7 @@
 // `flag`), and a request over it is refused with RESOURCE_EXHAUSTED naming that flag.
 #include <cstdint>
 
-#include "spectra/input_limits.h"
+#include "spectra/scene/input_limits.h"
 
 namespace spectra::service {
 

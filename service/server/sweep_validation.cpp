@@ -1,7 +1,7 @@
 #include "server/sweep_validation.h"
 
 #include "server/scene_request.h"
-#include "spectra/scene_error.h"
+#include "spectra/scene/scene_error.h"
 
 namespace spectra::service {
 

@@ -9,7 +9,7 @@
 #include <fstream>
 #include <string>
 
-#include "spectra/image.h"
+#include "spectra/render/image.h"
 
 namespace {
 

@@ -15,7 +15,7 @@
 #include <cstdio>
 
 #include "render_helpers.h"
-#include "spectra/embedded_data.h"
+#include "spectra/color/embedded_data.h"
 
 namespace spectra {
 namespace {

@@ -1,7 +1,7 @@
 // Blackbody spectrum against closed forms computed here, independently of the code under test:
 // Planck's law in long double, Wien's displacement law, the Stefan–Boltzmann law, the Planckian
 // locus of Kim et al. (2002), and the normalisations' defining integrals; plus the scene plugin.
-#include "spectra/blackbody.h"
+#include "spectra/color/blackbody.h"
 
 #include <gtest/gtest.h>
 
@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "spectra/embedded_data.h"
-#include "spectra/scene_builder.h"
-#include "spectra/scene_description.h"
+#include "spectra/color/embedded_data.h"
+#include "spectra/render/scene_builder.h"
+#include "spectra/scene/scene_description.h"
 
 #include "render_helpers.h"
 

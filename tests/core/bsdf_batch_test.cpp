@@ -23,7 +23,7 @@
 #include "bsdf_test_helpers.h"
 #include "film_bsdf_helpers.h"
 #include "optics/airy_film_lanes.h"
-#include "spectra/bsdf.h"
+#include "spectra/bsdfs/bsdf.h"
 
 namespace spectra {
 namespace {

@@ -24,7 +24,7 @@
 #include "spectra/bsdfs/roughdielectric.h"
 #include "spectra/bsdfs/thinfilm.h"
 #include "spectra/bsdfs/twosided.h"
-#include "spectra/render.h"
+#include "spectra/render/render.h"
 
 namespace spectra {
 namespace {

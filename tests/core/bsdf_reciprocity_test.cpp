@@ -29,8 +29,8 @@
 #include "spectra/bsdfs/roughplastic.h"
 #include "spectra/bsdfs/thinfilm.h"
 #include "spectra/bsdfs/twosided.h"
-#include "spectra/ior.h"
-#include "spectra/scene_description.h"
+#include "spectra/optics/ior.h"
+#include "spectra/scene/scene_description.h"
 
 namespace spectra {
 namespace {

@@ -24,7 +24,7 @@
 #include "spectra/bsdfs/roughconductor.h"
 #include "spectra/bsdfs/roughdielectric.h"
 #include "spectra/bsdfs/thinfilm.h"
-#include "spectra/ior.h"
+#include "spectra/optics/ior.h"
 #include "tmm_reference_cases.h"
 
 namespace spectra {
@@ -344,7 +344,7 @@ TEST(CoatedRough, ZeroThicknessEqualsTheBareBase) {
 }
 
 TEST(CoatedRough, OneLayerMultilayerEqualsTheFilm) {
-  // The transfer matrix of one layer (multilayer.h) and the Airy sum (thin_film.h) are separate
+  // The transfer matrix of one layer (transfer_matrix_stack.h) and the Airy sum (airy_film.h) are separate
   // code: over the same rough bases they must give the same f(wi, wo).
   const std::string layer = R"(<bsdf type="layer"><float name="ior" value="2.0"/><float name="thickness" value="180"/></bsdf>)";
   for (const auto& [base, eta] : {std::pair{rough_glass(0.3f, 0.3f), 1.5}, std::pair{rough_gold(0.2f, 0.4f), 0.0}}) {

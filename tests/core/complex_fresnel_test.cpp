@@ -1,7 +1,7 @@
 // Complex Fresnel amplitudes of one interface against closed forms (normal incidence, the real
 // dielectric formulas of fresnel.h, Born & Wolf's conductor reflectance), the branch convention of
 // N cosθ, energy conservation with T computed as a Poynting flux, and tmm's zero-thickness rows.
-#include "spectra/complex_fresnel.h"
+#include "spectra/optics/complex_fresnel.h"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 #include <complex>
 
 #include "core/tmm_reference_cases.h"
-#include "spectra/fresnel.h"
+#include "spectra/optics/fresnel.h"
 
 namespace spectra {
 namespace {

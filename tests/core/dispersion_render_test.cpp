@@ -14,8 +14,8 @@
 #include <cstdio>
 
 #include "render_helpers.h"
-#include "spectra/embedded_data.h"
-#include "spectra/ior.h"
+#include "spectra/color/embedded_data.h"
+#include "spectra/optics/ior.h"
 
 namespace spectra {
 namespace {

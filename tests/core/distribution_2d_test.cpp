@@ -8,7 +8,7 @@
 #include <random>
 
 #include "chi2.h"
-#include "spectra/distribution_2d.h"
+#include "spectra/math/distribution_2d.h"
 
 namespace spectra {
 namespace {

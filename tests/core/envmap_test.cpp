@@ -13,8 +13,8 @@
 #include "chi2.h"
 #include "png_bytes.h"
 #include "render_helpers.h"
-#include "spectra/emitter.h"
-#include "spectra/spectrum.h"
+#include "spectra/emitters/emitter.h"
+#include "spectra/color/spectrum.h"
 #include "spectra/textures/bitmap_file.h"
 #include "temp_folder.h"
 

@@ -13,8 +13,8 @@
 
 #include "ciede2000.h"
 #include "core/soap_film_colour_reference.h"
-#include "spectra/cie.h"
-#include "spectra/thin_film.h"
+#include "spectra/color/cie.h"
+#include "spectra/optics/airy_film.h"
 
 namespace spectra {
 namespace {

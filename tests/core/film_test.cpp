@@ -1,6 +1,6 @@
 // Film: colorimetry against published CIE/sRGB values, filter normalisation against closed
 // forms, NaN handling, and determinism of the tile reduction.
-#include "spectra/film.h"
+#include "spectra/render/film.h"
 
 #include <gtest/gtest.h>
 
@@ -11,8 +11,8 @@
 #include <random>
 #include <thread>
 
-#include "spectra/cie.h"
-#include "spectra/embedded_data.h"
+#include "spectra/color/cie.h"
+#include "spectra/color/embedded_data.h"
 
 namespace spectra {
 namespace {

@@ -42,7 +42,7 @@
 #include "ciede2000.h"
 #include "core/flat_film_sky_reference.h"
 #include "render_helpers.h"
-#include "spectra/cie.h"
+#include "spectra/color/cie.h"
 
 namespace spectra {
 namespace {

@@ -1,14 +1,14 @@
 // Fresnel reflectance against independent closed forms: normal incidence, energy conservation
 // with the transmitted power computed here from Snell's law, Brewster's angle, total internal
 // reflection, and the real-arithmetic conductor formulas of Born & Wolf.
-#include "spectra/fresnel.h"
+#include "spectra/optics/fresnel.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
 
-#include "spectra/embedded_data.h"
+#include "spectra/color/embedded_data.h"
 
 namespace spectra {
 namespace {

@@ -1,6 +1,6 @@
 #pragma once
 // The incidence angles of ARCHITECTURE.md's hard cases, for the randomized optics tests
-// (thin_film_lanes_test, multilayer_lanes_test): the cosine of incidence for a `kind` drawn by the
+// (airy_film_lanes_test, multilayer_lanes_test): the cosine of incidence for a `kind` drawn by the
 // caller from 0…8: 1 normal; 2 grazing (89.9°, or 90° as 0 or as cos(π/2)); 3 cosines from 1e-12
 // to 1e-2; 4 and 5 exactly (to rounding) the critical angle of the index `critical_index()`
 // returns, or within 1e-6 of it (when that index is below the ambient); anything else uniform.

@@ -1,6 +1,6 @@
 // Image files: EXR round trips and error reporting, the PNG preview decoded back with libpng,
 // and the spectral EXR layout of Fichet et al. 2021.
-#include "spectra/image.h"
+#include "spectra/render/image.h"
 
 #include <gtest/gtest.h>
 #include <png.h>
@@ -13,7 +13,7 @@
 #include <regex>
 #include <string>
 
-#include "spectra/film.h"
+#include "spectra/render/film.h"
 
 namespace spectra {
 namespace {

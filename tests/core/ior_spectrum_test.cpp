@@ -15,7 +15,7 @@
 #include "render_helpers.h"
 #include "spectra/bsdfs/dielectric.h"
 #include "spectra/bsdfs/thindielectric.h"
-#include "spectra/ior.h"
+#include "spectra/optics/ior.h"
 
 namespace spectra {
 namespace {

@@ -1,6 +1,6 @@
 // Index-of-refraction spectra against published datasheet values (n_d, Abbe numbers), closed
 // forms of the Sellmeier and Cauchy formulas, parameter validation, and Mitsuba's constant table.
-#include "spectra/ior.h"
+#include "spectra/optics/ior.h"
 
 #include <gtest/gtest.h>
 

@@ -7,7 +7,7 @@
 #include <random>
 
 #include "chi2.h"
-#include "spectra/scene.h"
+#include "spectra/render/render_scene.h"
 #include "spectra/shapes/primitives.h"
 
 namespace spectra {
@@ -29,7 +29,7 @@ test::Chi2Options options() {
 }
 
 test::ChiSquareResult chi2_for(std::shared_ptr<Shape> shape, Vec3 ref) {
-  auto scene = std::make_shared<Scene>();
+  auto scene = std::make_shared<RenderScene>();
   const Shape* raw = shape.get();
   scene->add_shape(shape);
   scene->commit();
@@ -154,7 +154,7 @@ TEST(LightSampling, TriangleMeshByArea) {
   // direction is the sum over both faces the ray crosses.
   auto cube = make_mesh_shape(transform_mesh(make_cube_mesh(), t), false, false, "cube");
   const Shape* raw = cube.get();
-  auto scene = std::make_shared<Scene>();
+  auto scene = std::make_shared<RenderScene>();
   scene->add_shape(std::move(cube));
   scene->commit();
   const Vec3 ref(0, 0, 0);

@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-#include "spectra/mesh.h"
+#include "spectra/shapes/mesh.h"
 #include "shared_data.h"
 
 namespace spectra {

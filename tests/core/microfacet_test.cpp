@@ -1,4 +1,4 @@
-// The GGX and Beckmann distributions (core/src/microfacet.cpp) against their defining identities,
+// The GGX and Beckmann distributions (core/src/optics/microfacet.cpp) against their defining identities,
 // computed here by numerical quadrature in double:
 //   - normalisation of the microfacet area, ∫ D(m) cos θm dωm = 1 (Heitz 2014 eq. 4), and the
 //     closed-form CDF of θm for isotropic GGX, tan²θ / (α² + tan²θ) (Walter et al. 2007 eq. 35);
@@ -8,7 +8,7 @@
 // and chi-square tests (tests/chi2.h) of visible-normal sampling (GGX: Heitz 2018; Beckmann: Heitz &
 // d'Eon 2014) and of D(m) cos θm sampling against their densities, with wrong densities that must
 // fail, and the Beckmann sampler's finiteness and monotonicity at extreme α, wi and u.
-#include "spectra/microfacet.h"
+#include "spectra/optics/microfacet.h"
 
 #include <gtest/gtest.h>
 

@@ -13,8 +13,8 @@
 #include "chi2.h"
 #include "render_helpers.h"
 #include "spectra/bsdfs/morpho.h"
-#include "spectra/multilayer.h"
-#include "spectra/shape.h"
+#include "spectra/optics/transfer_matrix_stack.h"
+#include "spectra/shapes/shape.h"
 
 namespace spectra {
 namespace {
@@ -242,7 +242,7 @@ TEST(MorphoPhysics, MirrorValueIsTransferMatrixTimesSpread) {
   MorphoParameters p;
   p.pigment_reflectance = make_uniform_spectrum(0.0f);
   const auto b = morpho(p);
-  std::vector<FilmLayer<double>> layers;
+  std::vector<OpticalLayer<double>> layers;
   for (int i = 0; i < p.lamellae; ++i) {
     if (i > 0) layers.push_back({{1.0, 0.0}, 120.0});
     layers.push_back({{1.56, 0.06}, 80.0});

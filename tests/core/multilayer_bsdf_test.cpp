@@ -17,9 +17,9 @@
 #include "spectra/bsdfs/dielectric.h"
 #include "spectra/bsdfs/multilayer.h"
 #include "spectra/bsdfs/thinfilm.h"
-#include "spectra/ior.h"
-#include "spectra/multilayer.h"
-#include "spectra/ray.h"
+#include "spectra/optics/ior.h"
+#include "spectra/optics/transfer_matrix_stack.h"
+#include "spectra/math/ray.h"
 
 namespace spectra {
 namespace {
@@ -69,7 +69,7 @@ TEST(Multilayer, TermMatchesTheScalarStackAtEachWavelength) {
         const FresnelRT f = term->eval(inside ? -cos_theta : cos_theta, n_sub, k_sub, w, si);
         for (int i = 0; i < kNumWavelengths; ++i) {
           const float lambda = w.lambda_nm(i);
-          std::vector<FilmLayer<LD>> layers;
+          std::vector<OpticalLayer<LD>> layers;
           for (const StackLayer& l : stack)
             layers.push_back({{LD(float(l.ior->eta(lambda))), LD(l.k)}, LD(l.thickness_nm)});
           const LD n_ext = float(ext->eta(lambda));

@@ -1,4 +1,4 @@
-// The four-lane transfer-matrix stack (multilayer_lanes, multilayer.h) against independent
+// The four-lane transfer-matrix stack (multilayer_lanes, transfer_matrix_stack.h) against independent
 // references:
 // - the tmm package (tests/core/tmm_reference_cases.h, computed with tmm's own transfer matrix
 //   code): every case, each at its own tolerance, in one lane while the others hold other stacks;
@@ -21,9 +21,9 @@
 #include "core/hard_incidence.h"
 #include "core/tmm_reference_cases.h"
 #include "optics/lanes.h"
-#include "spectra/complex_fresnel.h"
-#include "spectra/multilayer.h"
-#include "spectra/thin_film.h"
+#include "spectra/optics/complex_fresnel.h"
+#include "spectra/optics/transfer_matrix_stack.h"
+#include "spectra/optics/airy_film.h"
 
 namespace {
 
@@ -36,7 +36,7 @@ constexpr int kLanes = kAiryLanes;
 // One lane's stack, listed from the ambient side.
 struct LaneStack {
   double cos_theta, eta_ambient;
-  std::vector<FilmLayer<double>> layers;
+  std::vector<OpticalLayer<double>> layers;
   C substrate;
   double wavelength_nm;
 };
@@ -73,7 +73,7 @@ double max_difference(const A& a, const B& b) {
 
 PolarizedRT<LD> long_double(const LaneStack& c, std::size_t perturbed_layer = SIZE_MAX,
                             LD thickness_factor = 1, LD cos_factor = 1) {
-  std::vector<FilmLayer<LD>> layers;
+  std::vector<OpticalLayer<LD>> layers;
   for (std::size_t j = 0; j < c.layers.size(); ++j) {
     const auto& l = c.layers[j];
     const LD d = LD(l.thickness_nm) * (j == perturbed_layer ? thickness_factor : LD(1));
@@ -89,13 +89,13 @@ PolarizedRT<LD> long_double(const LaneStack& c, std::size_t perturbed_layer = SI
 // - each layer's phase δ_j = 2π d_j N_jcosθ_j/λ changed by 4 ulp (relative, through its
 //   thickness), summed over the layers: both codes round it in their own order to a few ulp, and
 //   for thick stacks at grazing angles R and T are steep enough in δ for that to exceed 1e-12
-//   (thin_film_lanes_test makes the same allowance for one layer);
+//   (airy_film_lanes_test makes the same allowance for one layer);
 // - cos θ₀ changed by 8 ulp either way, which moves every radicand
 //   (N − n₀)(N + n₀) + (n₀cosθ₀)² by 16 ulp of (n₀cosθ₀)², a few times its rounding error at a
 //   critical angle (where the two terms are equal and opposite): there the radicand is 0 up to
 //   that rounding, which the scalar double code makes differently (its products contracted into
 //   fused multiply-adds in other places) and long double not at all, and R and T depend on its
-//   square root, so they differ by ~√ε (thin_film.h: "√ε, any code").
+//   square root, so they differ by ~√ε (airy_film.h: "√ε, any code").
 double rounding_allowance(const LaneStack& c) {
   const auto ref = long_double(c);
   double sum = 0;

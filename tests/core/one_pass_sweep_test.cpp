@@ -10,7 +10,7 @@
 #include <cstdio>
 
 #include "render_helpers.h"
-#include "spectra/one_pass_sweep.h"
+#include "spectra/render/one_pass_sweep.h"
 
 namespace spectra::test {
 namespace {

@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "spectra/scene_description.h"
+#include "spectra/scene/scene_description.h"
 
 namespace spectra::scene {
 namespace {

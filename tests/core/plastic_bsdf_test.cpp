@@ -25,9 +25,9 @@
 #include "spectra/bsdfs/plastic.h"
 #include "spectra/bsdfs/roughdielectric.h"
 #include "spectra/bsdfs/roughplastic.h"
-#include "spectra/ior.h"
-#include "spectra/microfacet.h"
-#include "spectra/spectrum_property.h"
+#include "spectra/optics/ior.h"
+#include "spectra/optics/microfacet.h"
+#include "spectra/textures/spectrum_property.h"
 #include "shared_data.h"
 #include "bsdfs/rough_coating.h"
 

@@ -11,8 +11,8 @@
 #include <string>
 
 #include "render_helpers.h"
-#include "spectra/plugin_registry.h"
-#include "spectra/scene_builder.h"
+#include "spectra/scene/plugin_registry.h"
+#include "spectra/render/scene_builder.h"
 
 using namespace spectra;
 

@@ -1,10 +1,10 @@
-// Tests of the Jakob & Hanika 2019 RGB → spectrum upsampling (core/src/rgb_to_spectrum.cpp and
+// Tests of the Jakob & Hanika 2019 RGB → spectrum upsampling (core/src/color/rgb_to_spectrum.cpp and
 // the table fitted by tools/rgb2spec_opt.cpp).
 //
-// Colours are computed here independently of core/src/cie.cpp: the CIE 1931 2° CMFs and D65 are
+// Colours are computed here independently of core/src/color/cie.cpp: the CIE 1931 2° CMFs and D65 are
 // read from the embedded CSV tables and integrated at 1 nm by the rectangle rule, and XYZ ↔
 // linear sRGB use the IEC 61966-2-1 matrices written out below.
-#include "spectra/rgb_to_spectrum.h"
+#include "spectra/color/rgb_to_spectrum.h"
 
 #include <gtest/gtest.h>
 
@@ -17,8 +17,8 @@
 #include <sstream>
 #include <vector>
 
-#include "spectra/embedded_data.h"
-#include "spectra/sampled_wavelengths.h"
+#include "spectra/color/embedded_data.h"
+#include "spectra/color/sampled_wavelengths.h"
 
 namespace spectra {
 namespace {

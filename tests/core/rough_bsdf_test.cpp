@@ -15,8 +15,8 @@
 #include "render_helpers.h"
 #include "spectra/bsdfs/roughconductor.h"
 #include "spectra/bsdfs/roughdielectric.h"
-#include "spectra/ior.h"
-#include "spectra/scene_builder.h"
+#include "spectra/optics/ior.h"
+#include "spectra/render/scene_builder.h"
 
 namespace spectra {
 namespace {

@@ -1,7 +1,7 @@
 // Tests of the independent (PCG32) and Owen-scrambled Sobol samplers: range, determinism,
 // uniformity, the (0,2)-sequence stratification of the Sobol points, decorrelation of the
 // padded dimensions, and the convergence of a smooth integral against its closed form.
-#include "spectra/sampler.h"
+#include "spectra/render/sampler.h"
 
 #include <gtest/gtest.h>
 
@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "chi2.h"
-#include "spectra/scene_error.h"
+#include "spectra/scene/scene_error.h"
 
 namespace spectra {
 namespace {

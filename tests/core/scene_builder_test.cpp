@@ -6,9 +6,9 @@
 #include <utility>
 #include <vector>
 
-#include "spectra/integrator.h"
-#include "spectra/scene_builder.h"
-#include "spectra/scene_description.h"
+#include "spectra/render/integrator.h"
+#include "spectra/render/scene_builder.h"
+#include "spectra/scene/scene_description.h"
 
 #include "render_helpers.h"
 

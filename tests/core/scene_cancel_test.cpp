@@ -1,4 +1,4 @@
-// Cancelling a scene build (scene_builder.h, Scene::commit): a raised CancelToken ends
+// Cancelling a scene build (scene_builder.h, RenderScene::commit): a raised CancelToken ends
 // build_scene before it reads a shape's file, and stops Embree's BVH build through its progress
 // monitor instead of letting it run to the end.
 #include <gtest/gtest.h>
@@ -6,10 +6,10 @@
 #include <chrono>
 #include <cstdio>
 
-#include "spectra/scene.h"
-#include "spectra/scene_builder.h"
-#include "spectra/scene_description.h"
-#include "spectra/shape.h"
+#include "spectra/render/render_scene.h"
+#include "spectra/render/scene_builder.h"
+#include "spectra/scene/scene_description.h"
+#include "spectra/shapes/shape.h"
 
 namespace spectra {
 namespace {
@@ -46,7 +46,7 @@ TriangleMesh grid(int n) {
 }
 
 double commit_seconds(const CancelToken* cancel, bool& cancelled) {
-  Scene scene;
+  RenderScene scene;
   scene.add_shape(make_mesh_shape(grid(700), false, false, "grid"));  // 980,000 triangles
   const auto start = std::chrono::steady_clock::now();
   cancelled = false;

@@ -1,7 +1,7 @@
-// Tests for the Mitsuba 3 XML loader (spectra/scene_description.h). Expected values come from
+// Tests for the Mitsuba 3 XML loader (spectra/scene/scene_description.h). Expected values come from
 // the scene text itself and from hand-derived matrices (rotation matrices written out from the
 // axis-angle formula), never from the loader.
-#include "spectra/scene_description.h"
+#include "spectra/scene/scene_description.h"
 #include "scene/scene_paths.h"
 
 #include <gtest/gtest.h>
@@ -637,11 +637,11 @@ TEST(SceneDescriptionErrors, WrongPropertyTypeThroughAccessors) {
 TEST(SceneDescriptionThirdParty, AllNineScenesParse) {
   const std::string root = SPECTRA_SHARED_DIR "/thirdparty-scenes";
   if (test::shared_data_missing(root)) GTEST_SKIP() << "no " << root << " (the project's ../shared)";
-  struct Scene {
+  struct RenderScene {
     const char* file;
     bool needs_integrator;
   };
-  const Scene scenes[] = {
+  const RenderScene scenes[] = {
       {"mi_cbox_spectral/scenes/cbox/cbox-spectral.xml", false},
       {"mi_matpreview/scenes/matpreview/matpreview.xml", false},
       {"mi_hello/scenes/hello.xml", false},
@@ -652,7 +652,7 @@ TEST(SceneDescriptionThirdParty, AllNineScenesParse) {
       {"bb_staircase2/staircase2/scene.xml", false},
       {"m2_cbox_spheres/cbox-spheres/scene.xml", false},
   };
-  for (const Scene& s : scenes) {
+  for (const RenderScene& s : scenes) {
     const std::string path = root + "/" + s.file;
     std::map<std::string, std::string> overrides;
     if (s.needs_integrator) overrides["integrator"] = "path";

@@ -1,7 +1,7 @@
-// Tests for referenced_files() (spectra/scene_files.h): the files a scene reads, listed without
+// Tests for referenced_files() (spectra/scene/scene_files.h): the files a scene reads, listed without
 // building it. Each test writes its own small scene folder, so the expected lists are the files
 // the test itself created.
-#include "spectra/scene_files.h"
+#include "spectra/scene/scene_files.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// The InputLimits of the scene loader (spectra/input_limits.h): inputs of a few kilobytes that
+// The InputLimits of the scene loader (spectra/scene/input_limits.h): inputs of a few kilobytes that
 // declare gigabytes (an include diamond, a PLY header of empty elements, a PNG of 8192² texels,
 // a zlib bomb, a sparse file) are refused from what they declare, before the memory is taken,
 // with an error naming the file and the limit (issue 15, findings 1, 2, 3 and 16).
@@ -16,10 +16,10 @@
 #include <vector>
 
 #include "png_bytes.h"
-#include "spectra/image.h"
-#include "spectra/mesh.h"
-#include "spectra/scene_builder.h"
-#include "spectra/scene_description.h"
+#include "spectra/render/image.h"
+#include "spectra/shapes/mesh.h"
+#include "spectra/render/scene_builder.h"
+#include "spectra/scene/scene_description.h"
 #include "temp_folder.h"
 #include "error_of.h"
 

@@ -10,8 +10,8 @@
 #include <string>
 
 #include "scene/scene_paths.h"
-#include "spectra/scene_builder.h"
-#include "spectra/scene_description.h"
+#include "spectra/render/scene_builder.h"
+#include "spectra/scene/scene_description.h"
 #include "temp_folder.h"
 #include "error_of.h"
 

@@ -8,8 +8,8 @@
 #include <map>
 #include <string>
 
-#include "spectra/scene_builder.h"
-#include "spectra/scene_description.h"
+#include "spectra/render/scene_builder.h"
+#include "spectra/scene/scene_description.h"
 #include "error_of.h"
 
 namespace spectra {

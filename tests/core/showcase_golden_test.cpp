@@ -27,10 +27,10 @@
 #include <vector>
 
 #include "render_helpers.h"
-#include "spectra/render.h"
-#include "spectra/scene.h"
-#include "spectra/scene_builder.h"
-#include "spectra/scene_description.h"
+#include "spectra/render/render.h"
+#include "spectra/render/render_scene.h"
+#include "spectra/render/scene_builder.h"
+#include "spectra/scene/scene_description.h"
 
 namespace fs = std::filesystem;
 using namespace spectra;
@@ -97,7 +97,7 @@ std::map<std::string, Golden> read_goldens() {
   return goldens;
 }
 
-std::string render_hash(const Scene& scene, std::string& size) {
+std::string render_hash(const RenderScene& scene, std::string& size) {
   RenderSettings settings;
   settings.spp = kSpp;
   settings.seed = kSeed;

@@ -10,10 +10,10 @@
 #include <vector>
 
 #include "render_helpers.h"
-#include "spectra/render.h"
-#include "spectra/scene.h"
-#include "spectra/scene_builder.h"
-#include "spectra/scene_description.h"
+#include "spectra/render/render.h"
+#include "spectra/render/render_scene.h"
+#include "spectra/render/scene_builder.h"
+#include "spectra/scene/scene_description.h"
 
 namespace fs = std::filesystem;
 using namespace spectra;

@@ -12,8 +12,8 @@
 #include "render_helpers.h"
 #include "spectra/bsdfs/conductor.h"
 #include "spectra/bsdfs/dielectric.h"
-#include "spectra/embedded_data.h"
-#include "spectra/ior.h"
+#include "spectra/color/embedded_data.h"
+#include "spectra/optics/ior.h"
 
 namespace spectra {
 namespace {

@@ -14,8 +14,8 @@
 
 #include "png_bytes.h"
 #include "render_helpers.h"
-#include "spectra/rgb_to_spectrum.h"
-#include "spectra/spectrum_property.h"
+#include "spectra/color/rgb_to_spectrum.h"
+#include "spectra/textures/spectrum_property.h"
 #include "spectra/textures/bitmap.h"
 #include "spectra/textures/checkerboard.h"
 #include "temp_folder.h"

@@ -12,8 +12,8 @@
 #include "bsdf_test_helpers.h"
 #include "render_helpers.h"
 #include "spectra/bsdfs/thindielectric.h"
-#include "spectra/embedded_data.h"
-#include "spectra/ior.h"
+#include "spectra/color/embedded_data.h"
+#include "spectra/optics/ior.h"
 
 namespace spectra {
 namespace {

@@ -16,7 +16,7 @@
 #include "spectra/bsdfs/conductor.h"
 #include "spectra/bsdfs/dielectric.h"
 #include "spectra/bsdfs/thinfilm.h"
-#include "spectra/ior.h"
+#include "spectra/optics/ior.h"
 
 namespace spectra {
 namespace {

@@ -1,7 +1,7 @@
-// Tests of the warps (core/src/warp.cpp) and of the chi-square harness (tests/chi2.h) that
+// Tests of the warps (core/src/math/warp.cpp) and of the chi-square harness (tests/chi2.h) that
 // checks them. Every distribution is tested against its closed-form density; the harness
 // itself is checked against tabulated chi-square quantiles and shown to reject wrong pdfs.
-#include "spectra/warp.h"
+#include "spectra/math/warp.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // Every kind of bad input the service refuses: the status code, and a message that names the
 // problem (file:line of the scene as the client named it, the parameter, the limit's flag).
 #include "service_fixture.h"
-#include "spectra/scene_builder.h"
+#include "spectra/render/scene_builder.h"
 
 namespace spectra::service::test {
 namespace {

@@ -6,7 +6,7 @@
 #include <set>
 
 #include "service_fixture.h"
-#include "spectra/image.h"
+#include "spectra/render/image.h"
 
 namespace spectra::service::test {
 namespace {

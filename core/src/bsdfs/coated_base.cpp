@@ -6,8 +6,8 @@
 
 #include "bsdfs/fresnel_for_each.h"
 #include "bsdfs/ior_parameter.h"
-#include "spectra/plugin_registry.h"
-#include "spectra/scene_error.h"
+#include "spectra/scene/plugin_registry.h"
+#include "spectra/scene/scene_error.h"
 
 namespace spectra {
 

@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "spectra/bsdf.h"
-#include "spectra/fresnel_term.h"
-#include "spectra/scene_description.h"
+#include "spectra/bsdfs/bsdf.h"
+#include "spectra/optics/fresnel_term.h"
+#include "spectra/scene/scene_description.h"
 
 namespace spectra {
 

@@ -7,10 +7,10 @@
 
 #include "bsdfs/conductor_parameter.h"
 #include "bsdfs/fresnel_for_each.h"
-#include "spectra/embedded_data.h"
-#include "spectra/fresnel.h"
-#include "spectra/spectrum_property.h"
-#include "spectra/plugin_registry.h"
+#include "spectra/color/embedded_data.h"
+#include "spectra/optics/fresnel.h"
+#include "spectra/textures/spectrum_property.h"
+#include "spectra/scene/plugin_registry.h"
 
 namespace spectra {
 

@@ -4,9 +4,9 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "spectra/scene_error.h"
-#include "spectra/spectrum_property.h"
-#include "spectra/plugin_registry.h"
+#include "spectra/scene/scene_error.h"
+#include "spectra/textures/spectrum_property.h"
+#include "spectra/scene/plugin_registry.h"
 
 namespace spectra {
 

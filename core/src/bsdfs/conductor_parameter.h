@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "spectra/bsdfs/conductor.h"
-#include "spectra/plugin_registry.h"
-#include "spectra/scene_description.h"
+#include "spectra/scene/plugin_registry.h"
+#include "spectra/scene/scene_description.h"
 
 namespace spectra {
 

@@ -1,9 +1,9 @@
 #include "spectra/bsdfs/diffuse.h"
 
 #include "bsdfs/one_pass_bsdf.h"
-#include "spectra/warp.h"
-#include "spectra/plugin_registry.h"
-#include "spectra/spectrum_property.h"
+#include "spectra/math/warp.h"
+#include "spectra/scene/plugin_registry.h"
+#include "spectra/textures/spectrum_property.h"
 
 namespace spectra {
 

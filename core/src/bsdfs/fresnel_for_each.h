@@ -4,7 +4,7 @@
 // batch calls (Bsdf::sample_for_each and its kin) go through here. Private to core/src/bsdfs.
 #include <algorithm>
 
-#include "spectra/fresnel_term.h"
+#include "spectra/optics/fresnel_term.h"
 
 namespace spectra {
 

@@ -1,15 +1,15 @@
 #pragma once
 // The glue between a coating's FresnelTerm (one SampledSpectrum per quantity) and the four-lane
-// optics it calls (core/src/optics/lanes.h: thin_film.cpp's airy_film_lanes, multilayer_lanes):
+// optics it calls (core/src/optics/lanes.h: airy_film.cpp's airy_film_lanes, multilayer_lanes):
 // spectra widened to four doubles, and the lanes' R_s, R_p, T_s, T_p back to the unpolarised R
 // and T the BSDFs use. Private to core/src/bsdfs (thinfilm.cpp, multilayer.cpp).
 #include <array>
 #include <cstring>
 
 #include "optics/lanes.h"
-#include "spectra/fresnel_term.h"
-#include "spectra/sampled_wavelengths.h"
-#include "spectra/thin_film.h"
+#include "spectra/optics/fresnel_term.h"
+#include "spectra/color/sampled_wavelengths.h"
+#include "spectra/optics/airy_film.h"
 
 namespace spectra::fresnel_lanes {
 

@@ -5,8 +5,8 @@
 #include <stdexcept>
 
 #include "bsdfs/ior_spectrum_node.h"
-#include "spectra/scene_error.h"
-#include "spectra/plugin_registry.h"
+#include "spectra/scene/scene_error.h"
+#include "spectra/scene/plugin_registry.h"
 
 namespace spectra {
 

@@ -15,10 +15,10 @@
 #include <string>
 #include <vector>
 
-#include "spectra/ior.h"
-#include "spectra/plugin_registry.h"
-#include "spectra/sampled_wavelengths.h"
-#include "spectra/scene_description.h"
+#include "spectra/optics/ior.h"
+#include "spectra/scene/plugin_registry.h"
+#include "spectra/color/sampled_wavelengths.h"
+#include "spectra/scene/scene_description.h"
 
 namespace spectra {
 

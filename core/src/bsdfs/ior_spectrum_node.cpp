@@ -3,7 +3,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "spectra/spectrum_property.h"
+#include "spectra/textures/spectrum_property.h"
 
 namespace spectra {
 

@@ -45,8 +45,8 @@
 #include <memory>
 #include <string>
 
-#include "spectra/ior.h"
-#include "spectra/scene_description.h"
+#include "spectra/optics/ior.h"
+#include "spectra/scene/scene_description.h"
 
 namespace spectra {
 

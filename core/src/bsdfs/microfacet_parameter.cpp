@@ -3,8 +3,8 @@
 #include <cmath>
 #include <sstream>
 
-#include "spectra/scene_error.h"
-#include "spectra/plugin_registry.h"
+#include "spectra/scene/scene_error.h"
+#include "spectra/scene/plugin_registry.h"
 
 namespace spectra {
 

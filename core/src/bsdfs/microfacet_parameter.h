@@ -13,9 +13,9 @@
 // Roughness textures are not supported (SceneError naming the parameter).
 #include <vector>
 
-#include "spectra/microfacet.h"
-#include "spectra/plugin_registry.h"
-#include "spectra/scene_description.h"
+#include "spectra/optics/microfacet.h"
+#include "spectra/scene/plugin_registry.h"
+#include "spectra/scene/scene_description.h"
 
 namespace spectra {
 

@@ -8,11 +8,11 @@
 #include <vector>
 
 #include "bsdfs/one_pass_bsdf.h"
-#include "spectra/multilayer.h"
-#include "spectra/scene_error.h"
-#include "spectra/spectrum_property.h"
-#include "spectra/warp.h"
-#include "spectra/plugin_registry.h"
+#include "spectra/optics/transfer_matrix_stack.h"
+#include "spectra/scene/scene_error.h"
+#include "spectra/textures/spectrum_property.h"
+#include "spectra/math/warp.h"
+#include "spectra/scene/plugin_registry.h"
 
 namespace spectra {
 
@@ -22,7 +22,7 @@ constexpr float kSqrtPi = 1.77245385090551602730f;
 
 // The lamellae of one ridge as a multilayer stack. Its unpolarised reflectance R and the
 // transmittance T into the air under it are tabulated once over wavelength and incidence cosine
-// from the double-precision transfer-matrix result (multilayer.h), then interpolated
+// from the double-precision transfer-matrix result (transfer_matrix_stack.h), then interpolated
 // bilinearly: one exact evaluation is a transfer-matrix product per wavelength, and a BSDF evaluation needs three
 // per hero wavelength. Both vary slowly on the grid: the reflection band of a stack of a few
 // lamellae is tens of nm wide, and the phase n·d·cosθ of every layer is smooth in cosθ
@@ -33,7 +33,7 @@ class LamellaStack {
   static constexpr int kCosNodes = 129;     // cosθ = 0..1, 1/128 apart
 
   explicit LamellaStack(const MorphoParameters& p) {
-    std::vector<FilmLayer<double>> layers;
+    std::vector<OpticalLayer<double>> layers;
     const std::complex<double> cuticle(p.cuticle_ior, p.cuticle_k);
     for (int i = 0; i < p.lamellae; ++i) {
       if (i > 0) layers.push_back({std::complex<double>(1.0, 0.0), double(p.air_thickness_nm)});

@@ -11,9 +11,9 @@
 #include "bsdfs/ior_parameter.h"
 #include "optics/lanes.h"
 #include "optics/multilayer_lanes.h"
-#include "spectra/multilayer.h"
-#include "spectra/scene_error.h"
-#include "spectra/plugin_registry.h"
+#include "spectra/optics/transfer_matrix_stack.h"
+#include "spectra/scene/scene_error.h"
+#include "spectra/scene/plugin_registry.h"
 
 namespace spectra {
 
@@ -60,7 +60,7 @@ class MultilayerTerm final : public FresnelTerm {
   std::shared_ptr<const IorSpectrum> ambient_ior() const override { return ext_; }
 
   // All four hero wavelengths in one four-lane evaluation (multilayer_lanes, in double:
-  // multilayer.h gives the precision and cost), dispersive or not.
+  // transfer_matrix_stack.h gives the precision and cost), dispersive or not.
   FresnelRT eval(float cos_theta_i, const SampledSpectrum& n_substrate, const SampledSpectrum& k_substrate,
                  const SampledWavelengths& w, const SurfaceInteraction&) const override {
     if (layers_dispersive_) return eval_dispersive(cos_theta_i, n_substrate, k_substrate, w);

@@ -4,7 +4,7 @@
 // BSDF implements eval_and_sample only (and eval and pdf, which the integrators call on their own).
 #include <optional>
 
-#include "spectra/bsdf.h"
+#include "spectra/bsdfs/bsdf.h"
 
 namespace spectra {
 

@@ -7,9 +7,9 @@
 
 #include "bsdfs/one_pass_bsdf.h"
 #include "bsdfs/plastic_parameters.h"
-#include "spectra/fresnel.h"
-#include "spectra/warp.h"
-#include "spectra/plugin_registry.h"
+#include "spectra/optics/fresnel.h"
+#include "spectra/math/warp.h"
+#include "spectra/scene/plugin_registry.h"
 
 namespace spectra {
 

@@ -3,8 +3,8 @@
 
 #include "bsdfs/ior_parameter.h"
 #include "spectra/bsdfs/plastic.h"
-#include "spectra/scene_error.h"
-#include "spectra/spectrum_property.h"
+#include "spectra/scene/scene_error.h"
+#include "spectra/textures/spectrum_property.h"
 
 namespace spectra {
 

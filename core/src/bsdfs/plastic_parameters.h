@@ -7,8 +7,8 @@
 #include <memory>
 #include <string>
 
-#include "spectra/scene_description.h"
-#include "spectra/texture.h"
+#include "spectra/scene/scene_description.h"
+#include "spectra/textures/texture.h"
 
 namespace spectra {
 

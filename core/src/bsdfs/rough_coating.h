@@ -3,7 +3,7 @@
 // spectra/bsdfs/roughplastic.h). Internal to core; plastic_bsdf_test checks the tables.
 #include <array>
 
-#include "spectra/microfacet.h"
+#include "spectra/optics/microfacet.h"
 
 namespace spectra {
 

@@ -7,10 +7,10 @@
 #include "bsdfs/conductor_parameter.h"
 #include "bsdfs/ior_parameter.h"
 #include "bsdfs/microfacet_parameter.h"
-#include "spectra/fresnel.h"
-#include "spectra/scene_error.h"
-#include "spectra/spectrum_property.h"
-#include "spectra/plugin_registry.h"
+#include "spectra/optics/fresnel.h"
+#include "spectra/scene/scene_error.h"
+#include "spectra/textures/spectrum_property.h"
+#include "spectra/scene/plugin_registry.h"
 
 namespace spectra {
 

@@ -11,10 +11,10 @@
 #include "bsdfs/plastic_parameters.h"
 #include "bsdfs/rough_coating.h"
 #include "spectra/bsdfs/plastic.h"
-#include "spectra/fresnel.h"
-#include "spectra/scene_error.h"
-#include "spectra/warp.h"
-#include "spectra/plugin_registry.h"
+#include "spectra/optics/fresnel.h"
+#include "spectra/scene/scene_error.h"
+#include "spectra/math/warp.h"
+#include "spectra/scene/plugin_registry.h"
 
 namespace spectra {
 

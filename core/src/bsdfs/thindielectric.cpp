@@ -5,9 +5,9 @@
 #include <stdexcept>
 
 #include "bsdfs/ior_parameter.h"
-#include "spectra/fresnel.h"
-#include "spectra/spectrum_property.h"
-#include "spectra/plugin_registry.h"
+#include "spectra/optics/fresnel.h"
+#include "spectra/textures/spectrum_property.h"
+#include "spectra/scene/plugin_registry.h"
 
 namespace spectra {
 

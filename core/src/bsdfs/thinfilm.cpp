@@ -12,17 +12,17 @@
 #include "bsdfs/ior_parameter.h"
 #include "optics/airy_film_lanes.h"
 #include "optics/lanes.h"
-#include "spectra/scene_error.h"
-#include "spectra/spectrum_property.h"
-#include "spectra/texture.h"
-#include "spectra/thin_film.h"
-#include "spectra/plugin_registry.h"
+#include "spectra/scene/scene_error.h"
+#include "spectra/textures/spectrum_property.h"
+#include "spectra/textures/texture.h"
+#include "spectra/optics/airy_film.h"
+#include "spectra/scene/plugin_registry.h"
 
 namespace spectra {
 
 namespace {
 
-// The validated range of the optics (thin_film.h); beyond ~20 µm a film is thicker than the
+// The validated range of the optics (airy_film.h); beyond ~20 µm a film is thicker than the
 // coherence length of sunlight anyway and shows no colour.
 constexpr float kMaxThicknessNm = 20000.0f;
 
@@ -151,7 +151,7 @@ class ThinFilmTerm final : public FresnelTerm {
            std::memcmp(&a.k_film, &b.k_film, sizeof a.k_film) == 0;
   }
 
-  // All four hero wavelengths in one four-lane evaluation (airy_film_lanes, in double: thin_film.h
+  // All four hero wavelengths in one four-lane evaluation (airy_film_lanes, in double: airy_film.h
   // gives the precision and cost), its inputs passed in registers (optics/airy_film_lanes.h).
   __attribute__((always_inline)) static FresnelRT eval_lanes(float cos_theta_i, const SampledSpectrum& n_substrate,
                               const SampledSpectrum& k_substrate, const SampledWavelengths& w, lanes::D4 n_ext,

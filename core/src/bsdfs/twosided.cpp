@@ -1,5 +1,5 @@
 #include "spectra/bsdfs/twosided.h"
-#include "spectra/plugin_registry.h"
+#include "spectra/scene/plugin_registry.h"
 
 namespace spectra {
 

@@ -1,9 +1,9 @@
 #include <limits>
 
-#include "spectra/emitter.h"
-#include "spectra/warp.h"
-#include "spectra/plugin_registry.h"
-#include "spectra/spectrum_property.h"
+#include "spectra/emitters/emitter.h"
+#include "spectra/math/warp.h"
+#include "spectra/scene/plugin_registry.h"
+#include "spectra/textures/spectrum_property.h"
 
 namespace spectra {
 

@@ -25,15 +25,15 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "spectra/cie.h"
-#include "spectra/distribution_2d.h"
-#include "spectra/emitter.h"
-#include "spectra/spectrum_property.h"
-#include "spectra/rgb_to_spectrum.h"
-#include "spectra/scene_description.h"
-#include "spectra/texture.h"
+#include "spectra/color/cie.h"
+#include "spectra/math/distribution_2d.h"
+#include "spectra/emitters/emitter.h"
+#include "spectra/textures/spectrum_property.h"
+#include "spectra/color/rgb_to_spectrum.h"
+#include "spectra/scene/scene_description.h"
+#include "spectra/textures/texture.h"
 #include "spectra/textures/bitmap_file.h"
-#include "spectra/plugin_registry.h"
+#include "spectra/scene/plugin_registry.h"
 
 namespace spectra {
 

@@ -1,8 +1,8 @@
 #include <cmath>
 
-#include "spectra/emitter.h"
-#include "spectra/plugin_registry.h"
-#include "spectra/spectrum_property.h"
+#include "spectra/emitters/emitter.h"
+#include "spectra/scene/plugin_registry.h"
+#include "spectra/textures/spectrum_property.h"
 
 namespace spectra {
 

@@ -1,10 +1,10 @@
 #pragma once
-// airy_film_lanes (spectra/thin_film.h) with its eight inputs in registers: the entry point of
+// airy_film_lanes (spectra/optics/airy_film.h) with its eight inputs in registers: the entry point of
 // the renderer's thinfilm term (core/src/bsdfs/thinfilm.cpp), which has every input in a 4-wide
 // register already; writing them to an AiryFilmLanesInput for the callee to load again put a
 // store-to-load round trip on the path of every sample. Private to core/src (lanes.h types).
 #include "optics/lanes.h"
-#include "spectra/thin_film.h"
+#include "spectra/optics/airy_film.h"
 
 namespace spectra {
 

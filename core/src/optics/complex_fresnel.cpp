@@ -1,4 +1,4 @@
-#include "spectra/complex_fresnel.h"
+#include "spectra/optics/complex_fresnel.h"
 
 #include "optics/stratified.h"
 

@@ -1,4 +1,4 @@
-#include "spectra/fresnel.h"
+#include "spectra/optics/fresnel.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "spectra/ior.h"
+#include "spectra/optics/ior.h"
 
 #include <algorithm>
 #include <cctype>
@@ -7,7 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "spectra/embedded_data.h"
+#include "spectra/color/embedded_data.h"
 
 namespace spectra {
 namespace {

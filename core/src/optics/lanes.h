@@ -13,7 +13,7 @@
 //   Manual for the Elementary Functions, 1980, ch. 6), the
 //   Taylor series of e^r to degree 13 (remainder below 5e-18), and 2^m built in the exponent
 //   bits.
-// Both agree with glibc to a few ulp (thin_film_lanes_test checks the Airy film built on them
+// Both agree with glibc to a few ulp (airy_film_lanes_test checks the Airy film built on them
 // against the scalar path to 1e-12).
 #include <cmath>
 #include <cstdint>

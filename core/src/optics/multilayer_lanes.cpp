@@ -1,4 +1,4 @@
-// multilayer_lanes (spectra/multilayer.h): the transfer-matrix stack of multilayer.cpp (Born &
+// multilayer_lanes (spectra/optics/transfer_matrix_stack.h): the transfer-matrix stack of transfer_matrix_stack.cpp (Born &
 // Wolf, Principles of Optics, 7th ed., §1.6.2-1.6.3, §14.4; Byrnes, arXiv:1603.02720, §3) for
 // four hero wavelengths in the four lanes of lanes.h, in double.
 //

@@ -1,12 +1,12 @@
 #pragma once
-// multilayer_lanes (spectra/multilayer.h) with its per-lane scalars in registers: the entry point
+// multilayer_lanes (spectra/optics/transfer_matrix_stack.h) with its per-lane scalars in registers: the entry point
 // of the renderer's multilayer term (core/src/bsdfs/multilayer.cpp), which has them in 4-wide
 // registers already (as airy_film_lanes.h does for the thin film). The layers stay in memory,
 // layer-major. Private to core/src (lanes.h types).
 #include <cstddef>
 
 #include "optics/lanes.h"
-#include "spectra/multilayer.h"
+#include "spectra/optics/transfer_matrix_stack.h"
 
 namespace spectra {
 

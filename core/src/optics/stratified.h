@@ -1,12 +1,12 @@
 #pragma once
 // Shared building blocks of the complex Fresnel, Airy and transfer-matrix code (private to
-// core/src/optics). The conventions are documented in spectra/complex_fresnel.h and
-// spectra/multilayer.h; this file only says why the formulas are written as they are.
+// core/src/optics). The conventions are documented in spectra/optics/complex_fresnel.h and
+// spectra/optics/transfer_matrix_stack.h; this file only says why the formulas are written as they are.
 #include <algorithm>
 #include <cmath>
 #include <complex>
 
-#include "spectra/complex_fresnel.h"
+#include "spectra/optics/complex_fresnel.h"
 
 namespace spectra::optics_detail {
 

@@ -1,4 +1,4 @@
-#include "spectra/scene_files.h"
+#include "spectra/scene/scene_files.h"
 
 #include <set>
 

@@ -3,7 +3,7 @@
 #include <vector>
 
 #include "scene/scene_paths.h"
-#include "spectra/scene_description.h"
+#include "spectra/scene/scene_description.h"
 
 namespace spectra {
 

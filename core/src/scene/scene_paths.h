@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "spectra/scene_error.h"
+#include "spectra/scene/scene_error.h"
 
 namespace spectra::scene {
 

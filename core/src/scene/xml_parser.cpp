@@ -27,7 +27,7 @@
 
 #include "scene/scene_paths.h"
 #include "scene/xml_values.h"
-#include "spectra/scene_description.h"
+#include "spectra/scene/scene_description.h"
 
 namespace spectra {
 

@@ -12,7 +12,7 @@
 
 #include "scene/parameter_table.h"
 #include "scene/scene_text.h"
-#include "spectra/scene_description.h"
+#include "spectra/scene/scene_description.h"
 
 namespace spectra::scene {
 

@@ -1,8 +1,8 @@
 #include <cmath>
 
 #include "spectra/shapes/primitives.h"
-#include "spectra/warp.h"
-#include "spectra/plugin_registry.h"
+#include "spectra/math/warp.h"
+#include "spectra/scene/plugin_registry.h"
 
 namespace spectra {
 

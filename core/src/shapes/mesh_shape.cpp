@@ -3,10 +3,10 @@
 #include <stdexcept>
 #include <vector>
 
-#include "spectra/shape.h"
-#include "spectra/warp.h"
-#include "spectra/plugin_registry.h"
-#include "spectra/mesh.h"
+#include "spectra/shapes/shape.h"
+#include "spectra/math/warp.h"
+#include "spectra/scene/plugin_registry.h"
+#include "spectra/shapes/mesh.h"
 #include "spectra/shapes/primitives.h"
 
 namespace spectra {

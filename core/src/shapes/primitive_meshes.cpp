@@ -1,7 +1,7 @@
 #include <utility>
 
 #include "spectra/shapes/primitives.h"
-#include "spectra/plugin_registry.h"
+#include "spectra/scene/plugin_registry.h"
 
 namespace spectra {
 

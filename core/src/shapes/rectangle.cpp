@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "spectra/shapes/primitives.h"
-#include "spectra/plugin_registry.h"
+#include "spectra/scene/plugin_registry.h"
 
 namespace spectra {
 

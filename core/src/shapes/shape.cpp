@@ -1,4 +1,4 @@
-#include "spectra/shape.h"
+#include "spectra/shapes/shape.h"
 
 #include <cmath>
 

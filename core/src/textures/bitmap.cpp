@@ -5,8 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "spectra/rgb_to_spectrum.h"
-#include "spectra/plugin_registry.h"
+#include "spectra/color/rgb_to_spectrum.h"
+#include "spectra/scene/plugin_registry.h"
 #include "spectra/textures/bitmap_file.h"
 
 namespace spectra {

@@ -19,10 +19,10 @@
 #include <memory>
 #include <stdexcept>
 
-#include "exr_header_check.h"
-#include "file_bytes.h"
-#include "png_chunk_check.h"
-#include "png_errors.h"
+#include "textures/exr_header_check.h"
+#include "scene/file_bytes.h"
+#include "textures/png_chunk_check.h"
+#include "textures/png_errors.h"
 
 namespace spectra {
 

@@ -6,8 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "hash.h"
-#include "spectra/plugin_registry.h"
+#include "scene/hash.h"
+#include "spectra/scene/plugin_registry.h"
 
 namespace spectra {
 

@@ -1,8 +1,8 @@
 #include "spectra/textures/checkerboard.h"
 
 #include <cmath>
-#include "spectra/plugin_registry.h"
-#include "spectra/spectrum_property.h"
+#include "spectra/scene/plugin_registry.h"
+#include "spectra/textures/spectrum_property.h"
 
 namespace spectra {
 

@@ -2,8 +2,8 @@
 // the uv transform.
 #include <sstream>
 
-#include "spectra/cie.h"
-#include "spectra/texture.h"
+#include "spectra/color/cie.h"
+#include "spectra/textures/texture.h"
 
 namespace spectra {
 

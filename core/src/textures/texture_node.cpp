@@ -1,6 +1,6 @@
 #include "textures/texture_node.h"
 
-#include "spectra/plugin_registry.h"
+#include "spectra/scene/plugin_registry.h"
 
 namespace spectra {
 

@@ -3,9 +3,9 @@
 // public entry points are reflectance_texture and float_texture (spectrum_property.h).
 #include <memory>
 
-#include "spectra/plugin_registry.h"
-#include "spectra/scene_description.h"
-#include "spectra/texture.h"
+#include "spectra/scene/plugin_registry.h"
+#include "spectra/scene/scene_description.h"
+#include "spectra/textures/texture.h"
 
 namespace spectra {
 

@@ -24,10 +24,10 @@
 #include <string>
 #include <vector>
 
-#include "spectra/bsdf.h"
-#include "spectra/fresnel_term.h"
-#include "spectra/scene_description.h"
-#include "spectra/spectrum.h"
+#include "spectra/bsdfs/bsdf.h"
+#include "spectra/optics/fresnel_term.h"
+#include "spectra/scene/scene_description.h"
+#include "spectra/color/spectrum.h"
 
 namespace spectra {
 

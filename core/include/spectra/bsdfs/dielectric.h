@@ -48,11 +48,11 @@
 //   </bsdf>
 #include <memory>
 
-#include "spectra/bsdf.h"
-#include "spectra/fresnel_term.h"
-#include "spectra/ior.h"
-#include "spectra/scene_description.h"
-#include "spectra/spectrum.h"
+#include "spectra/bsdfs/bsdf.h"
+#include "spectra/optics/fresnel_term.h"
+#include "spectra/optics/ior.h"
+#include "spectra/scene/scene_description.h"
+#include "spectra/color/spectrum.h"
 
 namespace spectra {
 

@@ -10,9 +10,9 @@
 //   <bsdf type="diffuse">
 //     <texture type="bitmap" name="reflectance"><string name="filename" value="wood.png"/></texture>
 //   </bsdf>
-#include "spectra/bsdf.h"
-#include "spectra/spectrum.h"
-#include "spectra/texture.h"
+#include "spectra/bsdfs/bsdf.h"
+#include "spectra/color/spectrum.h"
+#include "spectra/textures/texture.h"
 
 namespace spectra {
 

@@ -24,7 +24,7 @@
 // (1) R_ml is the unpolarised reflectance of the stack air | cuticle | air | … | cuticle | air
 //     (`lamellae` cuticle layers of thickness `cuticle_thickness_nm` and index
 //     `cuticle_ior` + i`cuticle_k`, with air gaps of `air_thickness_nm`), by the transfer-matrix
-//     method of multilayer.h at the local incidence angle on a lamella of orientation h (the
+//     method of transfer_matrix_stack.h at the local incidence angle on a lamella of orientation h (the
 //     half vector). R_ml and T_ml are tabulated when the BSDF is built (double precision, 2 nm ×
 //     1/128 in cosθ, bilinear; |ΔR| ≤ 8e-4 against direct evaluation in the tests), since one
 //     evaluation needs three per hero wavelength. The stack's first-order peak is the Bragg condition,
@@ -93,9 +93,9 @@
 //   </bsdf>
 #include <memory>
 
-#include "spectra/bsdf.h"
-#include "spectra/scene_description.h"
-#include "spectra/spectrum.h"
+#include "spectra/bsdfs/bsdf.h"
+#include "spectra/scene/scene_description.h"
+#include "spectra/color/spectrum.h"
 
 namespace spectra {
 

@@ -1,13 +1,13 @@
 #pragma once
 // `multilayer`: a stack of thin layers over a base BSDF, or free-standing: dichroic filters, Bragg
 // mirrors, anti-reflection coatings, structural colour. The stack's reflectance and transmittance
-// are those of the transfer-matrix method (multilayer(), multilayer.h: Born & Wolf §1.6.2-1.6.3),
+// are those of the transfer-matrix method (multilayer(), transfer_matrix_stack.h: Born & Wolf §1.6.2-1.6.3),
 // for s and p, averaged for unpolarised light, at each hero wavelength, and replace the base's
 // bare Fresnel term (fresnel_term.h) as `thinfilm` does; everything `thinfilm` says about bases,
 // energy, lobe choice and spectral termination holds here too (see thinfilm.h).
 //
 // Cost: the four hero wavelengths are the four lanes of one transfer-matrix evaluation in double
-// (multilayer_lanes, multilayer.h), dispersive layers or not, converted to float at the end; the
+// (multilayer_lanes, transfer_matrix_stack.h), dispersive layers or not, converted to float at the end; the
 // cost grows with the number of layers, more for absorbing ones (figures from
 // optics_precision_bench and thinfilm_bench in bench/README.md).
 //
@@ -45,10 +45,10 @@
 #include <memory>
 #include <vector>
 
-#include "spectra/bsdf.h"
-#include "spectra/fresnel_term.h"
-#include "spectra/ior.h"
-#include "spectra/scene_description.h"
+#include "spectra/bsdfs/bsdf.h"
+#include "spectra/optics/fresnel_term.h"
+#include "spectra/optics/ior.h"
+#include "spectra/scene/scene_description.h"
 
 namespace spectra {
 

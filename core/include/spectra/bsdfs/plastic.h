@@ -49,9 +49,9 @@
 //     <string name="filename" value="wood.png"/></texture><boolean name="nonlinear" value="true"/></bsdf>
 #include <memory>
 
-#include "spectra/bsdf.h"
-#include "spectra/scene_description.h"
-#include "spectra/texture.h"
+#include "spectra/bsdfs/bsdf.h"
+#include "spectra/scene/scene_description.h"
+#include "spectra/textures/texture.h"
 
 namespace spectra {
 

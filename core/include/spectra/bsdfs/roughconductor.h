@@ -43,11 +43,11 @@
 //   </bsdf>
 #include <memory>
 
-#include "spectra/bsdf.h"
-#include "spectra/fresnel_term.h"
-#include "spectra/microfacet.h"
-#include "spectra/scene_description.h"
-#include "spectra/spectrum.h"
+#include "spectra/bsdfs/bsdf.h"
+#include "spectra/optics/fresnel_term.h"
+#include "spectra/optics/microfacet.h"
+#include "spectra/scene/scene_description.h"
+#include "spectra/color/spectrum.h"
 
 namespace spectra {
 

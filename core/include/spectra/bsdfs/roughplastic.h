@@ -62,10 +62,10 @@
 //   </bsdf>
 #include <memory>
 
-#include "spectra/bsdf.h"
-#include "spectra/microfacet.h"
-#include "spectra/scene_description.h"
-#include "spectra/texture.h"
+#include "spectra/bsdfs/bsdf.h"
+#include "spectra/optics/microfacet.h"
+#include "spectra/scene/scene_description.h"
+#include "spectra/textures/texture.h"
 
 namespace spectra {
 

@@ -1,7 +1,7 @@
 #pragma once
 // `thinfilm`: one thin film of thickness d over a base BSDF, or free-standing (a soap bubble).
 // The film's reflectance and transmittance are the exact Airy sum of every internal reflection,
-// with the phase of each Fresnel coefficient (airy_film, thin_film.h: Born & Wolf, Principles of
+// with the phase of each Fresnel coefficient (airy_film, airy_film.h: Born & Wolf, Principles of
 // Optics, §1.6.4 and §14.4), for s and p, averaged for unpolarised light, at each hero wavelength.
 // They replace the base's bare Fresnel term (fresnel_term.h); the base keeps its directions.
 //
@@ -39,7 +39,7 @@
 // | (child)     | bsdf                  | none     | the base: dielectric, conductor, roughdielectric or roughconductor |
 //
 // Cost: a scene without a thinfilm never runs film optics (the bases hold a null term). A film
-// costs one airy_film_lanes per sample, all four hero wavelengths at once (thin_film.h;
+// costs one airy_film_lanes per sample, all four hero wavelengths at once (airy_film.h;
 // bench/thinfilm_bench.cpp compares it with a dielectric).
 //
 //   <bsdf type="thinfilm"><boolean name="thin_walled" value="true"/>
@@ -53,11 +53,11 @@
 //     <boolean name="thin_walled" value="true"/></bsdf>
 #include <memory>
 
-#include "spectra/bsdf.h"
-#include "spectra/fresnel_term.h"
-#include "spectra/ior.h"
-#include "spectra/scene_description.h"
-#include "spectra/spectrum.h"
+#include "spectra/bsdfs/bsdf.h"
+#include "spectra/optics/fresnel_term.h"
+#include "spectra/optics/ior.h"
+#include "spectra/scene/scene_description.h"
+#include "spectra/color/spectrum.h"
 
 namespace spectra {
 

@@ -8,7 +8,7 @@
 // | bsdf  | optional back-side BSDF                |
 //
 //   <bsdf type="twosided"><bsdf type="diffuse"/></bsdf>
-#include "spectra/bsdf.h"
+#include "spectra/bsdfs/bsdf.h"
 
 namespace spectra {
 

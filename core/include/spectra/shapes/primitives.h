@@ -9,8 +9,8 @@
 // | `sphere`    | exact sphere                                   | center (0,0,0), radius 1, to_world, flip_normals |
 //
 //   <shape type="rectangle"><transform name="to_world"><scale x="2"/></transform></shape>
-#include "spectra/shape.h"
-#include "spectra/transform.h"
+#include "spectra/shapes/shape.h"
+#include "spectra/math/transform.h"
 
 namespace spectra {
 

@@ -31,7 +31,7 @@
 #include <memory>
 #include <string>
 
-#include "spectra/texture.h"
+#include "spectra/textures/texture.h"
 #include "spectra/textures/bitmap_file.h"
 
 namespace spectra {

@@ -46,8 +46,8 @@
 #include <cstdint>
 #include <memory>
 
-#include "spectra/texture.h"
-#include "spectra/vector.h"
+#include "spectra/textures/texture.h"
+#include "spectra/math/vector.h"
 
 namespace spectra {
 

@@ -19,7 +19,7 @@
 //   </texture>
 #include <memory>
 
-#include "spectra/texture.h"
+#include "spectra/textures/texture.h"
 
 namespace spectra {
 

@@ -1,9 +1,0 @@
-#include "spectra/integrator.h"
-
-#include "one_pass/one_pass_integrator.h"
-
-namespace spectra {
-
-std::unique_ptr<OnePassIntegrator> Integrator::one_pass() const { return nullptr; }
-
-}  // namespace spectra
