@@ -58,6 +58,23 @@ Vec3 texel_rgb(const BitmapData& d, size_t i) {
   return {lin(d.texels[3 * i]), lin(d.texels[3 * i + 1]), lin(d.texels[3 * i + 2])};
 }
 
+// Why an envmap cannot have this scale or to_world (empty when it can). Directions must keep
+// their solid angle, so only rotations (and mirrors) are allowed.
+std::string scale_problem(double scale) {
+  if (!(scale >= 0) || !std::isfinite(scale))
+    return "scale must be finite and non-negative, got " + std::to_string(scale);
+  return {};
+}
+std::string to_world_problem(const Transform& to_world) {
+  const Vec3 c[3] = {to_world.apply_vector({1, 0, 0}), to_world.apply_vector({0, 1, 0}),
+                     to_world.apply_vector({0, 0, 1})};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      if (std::fabs(dot(c[i], c[j]) - (i == j ? 1.0f : 0.0f)) > 1e-3f)
+        return "to_world must be a rotation (no scale or shear), got " + to_world.to_string();
+  return {};
+}
+
 std::vector<float> sampling_weights(const std::vector<float>& lum, int w, int h) {
   const int rows = h - 1;
   std::vector<float> f(size_t(w) * size_t(rows));
@@ -123,32 +140,28 @@ class EnvmapEmitter final : public Emitter {
 
  private:
   Distribution2D init(const BitmapData& image) {
+    // The map's problems start with its name, so that a scene's error names the file.
+    const std::string map = "\"" + name_ + "\": ";
     if (image.width < 2 || image.height < 3)
-      throw std::invalid_argument("the map is " + std::to_string(image.width) + " × " +
+      throw std::invalid_argument(map + "the map is " + std::to_string(image.width) + " × " +
                                   std::to_string(image.height) + " texels; an envmap needs at least 2 × 3");
     if (image.channels != 1 && image.channels != 3)
-      throw std::invalid_argument("the map has " + std::to_string(image.channels) + " channels (1 or 3 expected)");
-    if (!(scale_ >= 0) || !std::isfinite(scale_))
-      throw std::invalid_argument("scale must be finite and non-negative, got " + std::to_string(scale_));
-    // Directions must keep their solid angle: only rotations (and mirrors) are allowed.
-    const Vec3 c[3] = {to_world_.apply_vector({1, 0, 0}), to_world_.apply_vector({0, 1, 0}),
-                       to_world_.apply_vector({0, 0, 1})};
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j)
-        if (std::fabs(dot(c[i], c[j]) - (i == j ? 1.0f : 0.0f)) > 1e-3f)
-          throw std::invalid_argument("to_world must be a rotation (no scale or shear), got " + to_world_.to_string());
+      throw std::invalid_argument(map + "the map has " + std::to_string(image.channels) +
+                                  " channels (1 or 3 expected)");
+    if (const std::string why = scale_problem(scale_); !why.empty()) throw std::invalid_argument(why);
+    if (const std::string why = to_world_problem(to_world_); !why.empty()) throw std::invalid_argument(why);
     const size_t n = size_t(w_) * size_t(h_);
     texels_.reserve(n);
     std::vector<float> lum(n);
     for (size_t i = 0; i < n; ++i) {
       for (int ch = 0; ch < image.channels; ++ch) {
         const float v = image.texels[i * image.channels + ch];
-        if (!std::isfinite(v)) throw std::invalid_argument(texel_text(image, i) + " is not finite");
-        if (v < 0) throw std::invalid_argument(texel_text(image, i) + " is negative");
+        if (!std::isfinite(v)) throw std::invalid_argument(map + texel_text(image, i) + " is not finite");
+        if (v < 0) throw std::invalid_argument(map + texel_text(image, i) + " is negative");
         // The texel's spectrum peaks near 2·max(rgb) (its RgbIlluminantSpectrum scale).
         if (2.0 * double(v) * double(scale_) > double(kMaxEmittedValue)) {
           std::ostringstream why;
-          why << texel_text(image, i) << " times scale " << scale_
+          why << map << texel_text(image, i) << " times scale " << scale_
               << " emits more than the largest radiance allowed (" << kMaxEmittedValue << ")";
           throw std::invalid_argument(why.str());
         }
@@ -217,6 +230,8 @@ std::shared_ptr<Emitter> build_envmap_emitter(const SceneNode& node, std::vector
   const double scale = node.get_float("scale", 1.0);
   const Transform to_world = node.get_transform("to_world");
   node.get_bool("mis_compensation", false);
+  if (const std::string why = scale_problem(scale); !why.empty()) node.fail("scale", why);
+  if (const std::string why = to_world_problem(to_world); !why.empty()) node.fail("to_world", why);
   auto where = [&](const std::string& what) {
     return node.describe() + ": parameter 'filename' (\"" + file->text + "\"): " + what;
   };
@@ -227,14 +242,8 @@ std::shared_ptr<Emitter> build_envmap_emitter(const SceneNode& node, std::vector
                              ", not the 2:1 of a latitude–longitude map; it is used as one (as Mitsuba does)"));
   if (const Property* m = node.find("mis_compensation"); m && m->boolean)
     warnings.push_back(m->loc.to_string() + ": envmap parameter 'mis_compensation' is not applied (sampling follows the map alone)");
-  try {
-    return make_envmap_emitter(image, float(scale), to_world, file->text);
-  } catch (const std::invalid_argument& e) {
-    const std::string what = e.what();
-    const bool about_file = what.rfind("texel", 0) == 0 || what.rfind("the map", 0) == 0;
-    const Property* p = about_file ? file : node.find(what.rfind("scale", 0) == 0 ? "scale" : "to_world");
-    throw SceneError(p ? p->loc : node.loc, about_file ? where(what) : node.describe() + ": " + what);
-  }
+  // With scale and to_world checked here, what the factory refuses is in the file.
+  return node.with_parameter("filename", [&] { return make_envmap_emitter(image, float(scale), to_world, file->text); });
 }
 
 Plugin<EmitterFactory> envmap_emitter_plugin() {

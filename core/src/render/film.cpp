@@ -1,7 +1,6 @@
 #include "spectra/render/film.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -13,7 +12,7 @@ namespace spectra {
 
 namespace {
 
-constexpr float kMaxFilterRadius = 16.0f;  // pixels; keeps the per-sample footprint bounded
+constexpr float kMaxFilterRadius = float(kMaxFilterRadiusPx);
 
 void validate_settings(const FilmSettings& s) {
   if (s.width <= 0 || s.height <= 0)
@@ -109,112 +108,88 @@ float FilmTile::filter_1d(float d) const {
   return gaussian_1d(d, gauss_alpha_, gauss_bias_, support_radius_);
 }
 
-void FilmTile::splat(int px, int py, double weight, Vec3 xyz, const int* bin,
-                     const float* value) {
-  const size_t pixel = size_t(py - y0_) * size_t(x1_ - x0_) + size_t(px - x0_);
-  double* p = &xyzw_[4 * pixel];
-  p[0] += weight * xyz.x;
-  p[1] += weight * xyz.y;
-  p[2] += weight * xyz.z;
-  p[3] += weight;
-  if (bins_ == 0) return;
+void FilmTile::splat_bins(size_t pixel, double weight, const int* bin, const float* value) {
   float* s = &spectral_[pixel * size_t(bins_)];
   for (int i = 0; i < kNumWavelengths; ++i)
     if (bin[i] >= 0) s[bin[i]] += float(weight) * value[i];
 }
 
-void FilmTile::add_sample(Vec2 film_pos, const SampledSpectrum& radiance,
-                          const SampledWavelengths& wavelengths) {
-  add_sample_to_each(this, 1, film_pos, &radiance, wavelengths);
-}
-
-void FilmTile::add_sample_to_each(FilmTile* tiles, int count, Vec2 film_pos, const SampledSpectrum* radiance,
-                                  const SampledWavelengths& wavelengths) {
-  // What depends on the sample's position and wavelengths only is computed once, from the first
-  // tile: all of them have its bounds and settings.
-  const FilmTile& first = tiles[0];
-  const cie::XyzFromSamples to_xyz(wavelengths);
-
+FilmTile::Footprint FilmTile::footprint(Vec2 film_pos, const SampledWavelengths& wavelengths) const {
+  Footprint at;
   // Spectral bins. Each hero wavelength λ_i has marginal density pdf_i, so
   //   E[ 1{λ_i ∈ bin} L(λ_i) / pdf_i ] = ∫_bin L dλ   for every i,
   // and the mean over the N wavelengths, (1/N) Σ_i 1{λ_i ∈ bin} L_i / pdf_i, estimates the same
   // integral (after terminate_secondary the hero's pdf already carries the 1/N). Dividing by the
   // bin width turns the integral into the mean spectral radiance over the bin, in
   // W·m⁻²·sr⁻¹·nm⁻¹, which is what a spectral EXR channel at the bin centre should hold.
-  int bin[kNumWavelengths] = {-1, -1, -1, -1};
-  if (first.bins_ > 0) {
+  if (bins_ > 0) {
     for (int i = 0; i < kNumWavelengths; ++i) {
       const float pdf = wavelengths.pdf(i);
       const float lambda = wavelengths.lambda_nm(i);
-      bin[i] = pdf > 0.0f && lambda >= kLambdaMinNm && lambda <= kLambdaMaxNm
-                   ? std::min(int((lambda - kLambdaMinNm) * first.inv_bin_width_nm_), first.bins_ - 1)
-                   : -1;
+      at.bin[i] = pdf > 0.0f && lambda >= kLambdaMinNm && lambda <= kLambdaMaxNm
+                      ? std::min(int((lambda - kLambdaMinNm) * inv_bin_width_nm_), bins_ - 1)
+                      : -1;
     }
   }
 
-  // The pixels the filter reaches, and their weights (the filter is separable: one 1D weight per
-  // column and one per row). None when the sample lies beyond every stored pixel centre.
-  const float r = first.support_radius_;
-  bool reaches = film_pos.x >= float(first.x0_) - r && film_pos.x <= float(first.x1_) + r &&
-                 film_pos.y >= float(first.y0_) - r && film_pos.y <= float(first.y1_) + r;  // false for NaN
-  int ix0 = 0, ix1 = -1, iy0 = 0, iy1 = -1;
-  std::array<float, 2 * int(kMaxFilterRadius) + 2> wx{}, wy{};
-  if (reaches && first.single_pixel_box_) {
+  // The pixels the filter reaches, and their weights (the filter is separable). None when the
+  // sample lies beyond every stored pixel centre.
+  const float r = support_radius_;
+  at.reaches = film_pos.x >= float(x0_) - r && film_pos.x <= float(x1_) + r && film_pos.y >= float(y0_) - r &&
+               film_pos.y <= float(y1_) + r;  // false for NaN
+  if (at.reaches && single_pixel_box_) {
     // The hot path: the pixel containing the sample, weight 1.
-    ix0 = ix1 = int(std::floor(film_pos.x));
-    iy0 = iy1 = int(std::floor(film_pos.y));
-    reaches = ix0 >= first.x0_ && ix0 < first.x1_ && iy0 >= first.y0_ && iy0 < first.y1_;
-    wx[0] = wy[0] = 1.0f;
-  } else if (reaches) {
+    at.ix0 = at.ix1 = int(std::floor(film_pos.x));
+    at.iy0 = at.iy1 = int(std::floor(film_pos.y));
+    at.reaches = at.ix0 >= x0_ && at.ix0 < x1_ && at.iy0 >= y0_ && at.iy0 < y1_;
+    at.wx[0] = at.wy[0] = 1.0f;
+  } else if (at.reaches) {
     // Pixel centres c = i + 0.5 with -r < c - pos <= r.
-    ix0 = std::max(first.x0_, int(std::floor(film_pos.x - 0.5f - r)) + 1);
-    ix1 = std::min(first.x1_ - 1, int(std::floor(film_pos.x - 0.5f + r)));
-    iy0 = std::max(first.y0_, int(std::floor(film_pos.y - 0.5f - r)) + 1);
-    iy1 = std::min(first.y1_ - 1, int(std::floor(film_pos.y - 0.5f + r)));
-    reaches = ix0 <= ix1 && iy0 <= iy1;
-    if (reaches) {
-      for (int x = ix0; x <= ix1; ++x) wx[x - ix0] = first.filter_1d(float(x) + 0.5f - film_pos.x);
-      for (int y = iy0; y <= iy1; ++y) wy[y - iy0] = first.filter_1d(float(y) + 0.5f - film_pos.y);
+    at.ix0 = std::max(x0_, int(std::floor(film_pos.x - 0.5f - r)) + 1);
+    at.ix1 = std::min(x1_ - 1, int(std::floor(film_pos.x - 0.5f + r)));
+    at.iy0 = std::max(y0_, int(std::floor(film_pos.y - 0.5f - r)) + 1);
+    at.iy1 = std::min(y1_ - 1, int(std::floor(film_pos.y - 0.5f + r)));
+    at.reaches = at.ix0 <= at.ix1 && at.iy0 <= at.iy1;
+    if (at.reaches) {
+      for (int x = at.ix0; x <= at.ix1; ++x) at.wx[x - at.ix0] = filter_1d(float(x) + 0.5f - film_pos.x);
+      for (int y = at.iy0; y <= at.iy1; ++y) at.wy[y - at.iy0] = filter_1d(float(y) + 0.5f - film_pos.y);
     }
   }
+  return at;
+}
 
-  for (int k = 0; k < count; ++k) {
-    FilmTile& tile = tiles[k];
-    // One bad path must not poison a pixel: drop the whole sample, weight included, so the pixel
-    // stays the mean of the valid samples.
-    if (!radiance[k].is_finite()) {
-      ++tile.invalid_samples_;
-      continue;
-    }
-    const Vec3 xyz = to_xyz.xyz(radiance[k]);
-    if (!is_finite(xyz)) {  // finite radiance over a tiny pdf can still overflow
-      ++tile.invalid_samples_;
-      continue;
-    }
-    float value[kNumWavelengths] = {};
-    bool finite_bins = true;
-    if (tile.bins_ > 0)
-      for (int i = 0; i < kNumWavelengths; ++i) {
-        value[i] = bin[i] < 0 ? 0.0f : radiance[k][i] / wavelengths.pdf(i) * (tile.inv_bin_width_nm_ / kNumWavelengths);
-        finite_bins &= std::isfinite(value[i]);
-      }
-    if (!finite_bins) {
-      ++tile.invalid_samples_;
-      continue;
-    }
-    if (!reaches) continue;
-    if (tile.single_pixel_box_) {
-      tile.splat(ix0, iy0, 1.0, xyz, bin, value);
-      continue;
-    }
-    for (int y = iy0; y <= iy1; ++y) {
-      if (wy[y - iy0] == 0.0f) continue;
-      for (int x = ix0; x <= ix1; ++x) {
-        const float w = wx[x - ix0] * wy[y - iy0];
-        if (w != 0.0f) tile.splat(x, y, double(w), xyz, bin, value);
-      }
-    }
+bool FilmTile::sample_value(const SampledSpectrum& radiance, const cie::XyzFromSamples& to_xyz,
+                            const SampledWavelengths& wavelengths, const Footprint& at, Vec3* xyz, float* value) {
+  bool finite = radiance.is_finite();
+  if (finite) {
+    *xyz = to_xyz.xyz(radiance);
+    finite = is_finite(*xyz);  // finite radiance over a tiny pdf can still overflow
   }
+  if (finite && bins_ > 0)
+    for (int i = 0; i < kNumWavelengths; ++i) {
+      value[i] = at.bin[i] < 0 ? 0.0f : radiance[i] / wavelengths.pdf(i) * (inv_bin_width_nm_ / kNumWavelengths);
+      finite &= std::isfinite(value[i]);
+    }
+  if (!finite) ++invalid_samples_;
+  return finite;
+}
+
+void FilmTile::add_sample(Vec2 film_pos, const SampledSpectrum& radiance,
+                          const SampledWavelengths& wavelengths) {
+  const Footprint at = footprint(film_pos, wavelengths);
+  Vec3 xyz;
+  float value[kNumWavelengths] = {};
+  if (!sample_value(radiance, cie::XyzFromSamples(wavelengths), wavelengths, at, &xyz, value) || !at.reaches)
+    return;
+  for_each_pixel(at, single_pixel_box_, [&](int x, int y, double weight) {
+    const size_t pixel = pixel_index(x, y);
+    double* p = &xyzw_[4 * pixel];
+    p[0] += weight * xyz.x;
+    p[1] += weight * xyz.y;
+    p[2] += weight * xyz.z;
+    p[3] += weight;
+    if (bins_ > 0) splat_bins(pixel, weight, at.bin, value);
+  });
 }
 
 Film::Film(const FilmSettings& settings) : settings_(settings) { validate_settings(settings_); }

@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "render/render_tiles.h"
+#include "spectra/render/film_tile_group.h"
 #include "spectra/render/render_scene.h"
 
 namespace spectra {
@@ -48,9 +49,10 @@ RenderStats render_tiles(const RenderScene& scene, const RenderSettings& setting
   const auto start = std::chrono::steady_clock::now();
 
   auto render_tile = [&](const Tile& t) {
-    std::vector<FilmTile> film_tiles;
-    film_tiles.reserve(films.size());
-    for (Film& film : films) film_tiles.push_back(film.make_tile(t.x0, t.y0, t.x1, t.y1));
+    std::vector<FilmTile> point_tiles;
+    point_tiles.reserve(films.size());
+    for (Film& film : films) point_tiles.push_back(film.make_tile(t.x0, t.y0, t.x1, t.y1));
+    FilmTileGroup film_tiles(std::move(point_tiles));
     std::optional<FilmTile> shared_tile;
     if (shared) shared_tile.emplace(shared->make_tile(t.x0, t.y0, t.x1, t.y1));
     // The tile's samples go to the integrator kRayPacketSize at a time, in the order (y, x, s),
@@ -72,7 +74,7 @@ RenderStats render_tiles(const RenderScene& scene, const RenderSettings& setting
         if (same[i] && shared_tile)
           shared_tile->add_sample(film_pos[i], L[size_t(i) * film_count], w[i]);
         else
-          FilmTile::add_sample_to_each(film_tiles.data(), film_count, film_pos[i], &L[size_t(i) * film_count], w[i]);
+          film_tiles.add_sample(film_pos[i], &L[size_t(i) * film_count], w[i]);
       }
       count = 0;
     };
@@ -93,7 +95,8 @@ RenderStats render_tiles(const RenderScene& scene, const RenderSettings& setting
     samples += uint64_t(t.x1 - t.x0) * (t.y1 - t.y0) * spp;
     rays += ps.rays;
     terminated += ps.secondary_terminated;
-    for (int k = 0; k < film_count; ++k) films[k].merge(std::move(film_tiles[k]));
+    std::vector<FilmTile> done_tiles = std::move(film_tiles).release();
+    for (int k = 0; k < film_count; ++k) films[k].merge(std::move(done_tiles[k]));
     if (shared_tile) shared->merge(std::move(*shared_tile));
     const int done = ++tiles_done;
     if (progress) progress(done, int(tiles.size()));

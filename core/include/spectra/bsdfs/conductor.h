@@ -6,12 +6,8 @@
 // reflected); wrap it in `twosided` for both sides. A delta lobe: eval and pdf are 0, sample
 // returns the mirror direction with pdf 1 and weight F(λ)·specular_reflectance(λ).
 //
-// | parameter            | type                 | default | meaning                                     |
-// |----------------------|----------------------|---------|---------------------------------------------|
-// | material             | string               | none    | Au, Ag, Cu, Al (tables in core/data/conductors), or none = ideal mirror (R = 1) |
-// | eta                  | spectrum, float      | 0       | real part n(λ) of the index (instead of material) |
-// | k                    | spectrum, float      | 1       | imaginary part k(λ) ≥ 0 (instead of material) |
-// | specular_reflectance | spectrum, rgb, float | 1       | factor in [0, 1] (not physical, as Mitsuba) |
+// Parameters: docs/plugins.md (generated from the plugin registry, which is what the
+// scene loader reads).
 //
 // `material` and `eta`/`k` are exclusive. With neither, the defaults eta = 0, k = 1 give R = 1
 // exactly, which is how Mitsuba 3 defines material="none". The tabulated indices are linearly

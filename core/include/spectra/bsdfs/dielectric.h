@@ -18,13 +18,8 @@
 // the hero wavelength's index for the lobe choice and the direction. Secondary channels of the
 // weight are then 0.
 //
-// | parameter              | type                 | default        | meaning                         |
-// |------------------------|----------------------|----------------|---------------------------------|
-// | int_ior                | float, string or spectrum | bk7 (1.5046) | interior index; a name from Mitsuba's table (named_constant_ior: vacuum, air, water, bk7, diamond, ...), "glass:<name>" for a dispersive glass (make_named_glass: bk7, fused-silica, sapphire, diamond, water, sf11), a nested `sellmeier` or `cauchy` spectrum, or a tabulated index (ior_spectrum_node.h) |
-// | ext_ior                | same                 | air (1.000277) | exterior index, same forms      |
-// | specular_reflectance   | spectrum, rgb, float | 1              | factor on reflection, in [0, 1] (not physical, as Mitsuba) |
-// | specular_transmittance | spectrum, rgb, float | 1              | factor on refraction, in [0, 1] |
-// | sigma_a                | spectrum, rgb, float | 0              | absorption coefficient of the interior, per unit scene length (1/m in a scene modelled in metres), ≥ 0; our extension |
+// Parameters: docs/plugins.md (generated from the plugin registry, which is what the
+// scene loader reads).
 //
 // Absorbing interior (our extension, Beer–Lambert): with sigma_a > 0 the medium on the side
 // opposite the normal absorbs, and the path integrator multiplies every segment a path travels

@@ -2,9 +2,8 @@
 // `diffuse`: an ideal Lambertian reflector, f = ρ/π on the front side, 0 from behind (one-sided,
 // as in Mitsuba 3; wrap it in `twosided` for both sides). Sampled cosine-weighted.
 //
-// | parameter   | type              | default | meaning                                |
-// |-------------|-------------------|---------|----------------------------------------|
-// | reflectance | spectrum, rgb, float, texture | 0.5 | albedo ρ(λ), in [0, 1]           |
+// Parameters: docs/plugins.md (generated from the plugin registry, which is what the
+// scene loader reads).
 //
 //   <bsdf type="diffuse"><rgb name="reflectance" value="0.7, 0.2, 0.1"/></bsdf>
 //   <bsdf type="diffuse">

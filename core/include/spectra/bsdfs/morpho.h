@@ -74,16 +74,8 @@
 // One-sided, as Mitsuba 3's conductor: 0 from below (wrap it in `twosided` with a brown
 // `diffuse` for the ventral side of a wing).
 //
-// | parameter            | type                 | default | meaning                                    |
-// |----------------------|----------------------|---------|--------------------------------------------|
-// | cuticle_ior          | float                | 1.56    | real index n of the lamellae (chitin cuticle), > 0 |
-// | cuticle_k            | float                | 0.06    | extinction coefficient k of the cuticle, ≥ 0 |
-// | cuticle_thickness_nm | float                | 80      | thickness of one lamella, nm, in [0, 5000]  |
-// | air_thickness_nm     | float                | 120     | air gap between lamellae, nm, in [0, 5000]  |
-// | lamellae             | integer              | 6       | cuticle lamellae per ridge, in [1, 64]      |
-// | alpha_along          | float                | 0.065   | slope spread along the ridges (uv tangent u), in [0.001, 2] |
-// | alpha_across         | float                | 0.47    | slope spread across the ridges, in [0.001, 2] |
-// | pigment_reflectance  | spectrum, rgb, float | 0.05    | albedo of the melanin base under the scales, in [0, 1] |
+// Parameters: docs/plugins.md (generated from the plugin registry, which is what the
+// scene loader reads).
 //
 //   <bsdf type="morpho"/>
 //   <bsdf type="morpho">

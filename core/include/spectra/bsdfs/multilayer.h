@@ -17,21 +17,13 @@
 // exterior (ext_ior) side towards the base; `repeat` repeats the whole list (a Bragg mirror is
 // one high/low pair repeated). The one nested bsdf that is not a layer is the base.
 //
-// multilayer:
-// | parameter   | type          | default | meaning                                                  |
-// |-------------|---------------|---------|----------------------------------------------------------|
-// | ext_ior     | float, string | 1       | exterior index (number, Mitsuba name, "glass:<name>")    |
-// | repeat      | integer       | 1       | how many times the layer list is stacked, ≥ 1            |
-// | thin_walled | boolean       | false   | free-standing stack with ext_ior on both sides (no base) |
-// | (children)  | bsdf "layer"  | -       | at least one; at most 256 after `repeat`                 |
-// | (child)     | bsdf          | none    | the base: dielectric, conductor, roughdielectric or roughconductor |
+// multilayer.
+// Parameters: docs/plugins.md (generated from the plugin registry, which is what the
+// scene loader reads).
 //
-// layer:
-// | parameter | type          | default  | meaning                                               |
-// |-----------|---------------|----------|-------------------------------------------------------|
-// | ior       | float, string | required | layer index, same forms as ext_ior (dispersive allowed) |
-// | k         | float         | 0        | extinction coefficient, ≥ 0                           |
-// | thickness | float         | required | geometric thickness in nm, in [0, 20000]              |
+// layer.
+// Parameters: docs/plugins.md (generated from the plugin registry, which is what the
+// scene loader reads).
 //
 // A free-standing stack is seen in reverse order from behind (so an absorbing, asymmetric stack
 // reflects differently from its two sides, while its transmittance is the same both ways).

@@ -33,13 +33,8 @@
 // validated to η ≈ 2–10 (see below) and the Egan–Hilgeman fit exceeds 1 above η ≈ 3.9, which
 // would give a negative diffuse term.
 //
-// | parameter            | type                          | default               | meaning                          |
-// |----------------------|-------------------------------|-----------------------|----------------------------------|
-// | diffuse_reflectance  | spectrum, rgb, float, texture | 0.5                   | base albedo ρ(λ), in [0, 1]      |
-// | specular_reflectance | spectrum, rgb, float, texture | 1                     | factor on the mirror reflection, in [0, 1] (not physical, as Mitsuba) |
-// | int_ior              | float or string               | polypropylene (1.49)  | coating index; a number or a Mitsuba name (named_constant_ior) |
-// | ext_ior              | float or string               | air (1.000277)        | exterior index, same forms       |
-// | nonlinear            | boolean                       | false                 | sum internal scattering with ρ (1 − ρ F_dr) instead of 1 − F_dr |
+// Parameters: docs/plugins.md (generated from the plugin registry, which is what the
+// scene loader reads).
 //
 //   <bsdf type="plastic">
 //     <rgb name="diffuse_reflectance" value="0.1, 0.27, 0.36"/>

@@ -23,16 +23,8 @@
 // The coating's T(λ) is the power absorbed by the metal. A coated base takes no ext_ior: the
 // coating's is the exterior (an ext_ior on the base is an error naming it).
 //
-// | parameter            | type                 | default | meaning                                     |
-// |----------------------|----------------------|---------|---------------------------------------------|
-// | material             | string               | none    | Au, Ag, Cu, Al (tables in core/data/conductors), or none = ideal mirror (F = 1) |
-// | eta                  | spectrum, float      | 0       | real part n(λ) of the index (instead of material) |
-// | k                    | spectrum, float      | 1       | imaginary part k(λ) ≥ 0 (instead of material) |
-// | specular_reflectance | spectrum, rgb, float | 1       | factor in [0, 1] (not physical, as Mitsuba) |
-// | distribution         | string               | beckmann | beckmann (as Mitsuba 3) or ggx (microfacet.h) |
-// | alpha                | float                | 0.1     | isotropic roughness (≥ 0; raised to 1e-4)   |
-// | alpha_u, alpha_v     | float                | —       | anisotropic roughness along the tangent and bitangent, instead of alpha |
-// | sample_visible       | boolean              | true    | sample visible normals (false: D(m) cos θm) |
+// Parameters: docs/plugins.md (generated from the plugin registry, which is what the
+// scene loader reads).
 //
 //   <bsdf type="roughconductor"><string name="material" value="Au"/>
 //                               <float name="alpha" value="0.2"/></bsdf>

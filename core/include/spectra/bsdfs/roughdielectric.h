@@ -47,16 +47,8 @@
 // dispersive substrate or ambient terminates the secondary wavelengths
 // at every call, as the bare interface does (the refracted half vector depends on λ).
 //
-// | parameter              | type                 | default        | meaning                         |
-// |------------------------|----------------------|----------------|---------------------------------|
-// | int_ior                | float or string      | bk7 (1.5046)   | interior index: a number, a name (named_constant_ior) or "glass:<name>" (dispersive), as `dielectric` |
-// | ext_ior                | float or string      | air (1.000277) | exterior index, same forms      |
-// | specular_reflectance   | spectrum, rgb, float | 1              | factor on reflection, in [0, 1] (not physical, as Mitsuba) |
-// | specular_transmittance | spectrum, rgb, float | 1              | factor on refraction, in [0, 1] |
-// | distribution           | string               | beckmann       | beckmann (as Mitsuba 3) or ggx (microfacet.h) |
-// | alpha                  | float                | 0.1            | isotropic roughness (≥ 0; raised to 1e-4) |
-// | alpha_u, alpha_v       | float                | —              | anisotropic roughness, instead of alpha |
-// | sample_visible         | boolean              | true           | sample visible normals (false: D(m) cos θm) |
+// Parameters: docs/plugins.md (generated from the plugin registry, which is what the
+// scene loader reads).
 //
 //   <bsdf type="roughdielectric"><float name="alpha" value="0.2"/>
 //                                <string name="int_ior" value="bk7"/></bsdf>

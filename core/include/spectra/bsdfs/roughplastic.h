@@ -40,16 +40,8 @@
 // The index is constant (a dispersive index is refused, SceneError), η must differ from 1 and lie
 // in [0.1, 3] (plastic.h). Mitsuba refuses anisotropic roughness here, and so do we.
 //
-// | parameter            | type                          | default               | meaning                          |
-// |----------------------|-------------------------------|-----------------------|----------------------------------|
-// | diffuse_reflectance  | spectrum, rgb, float, texture | 0.5                   | base albedo ρ(λ), in [0, 1]      |
-// | specular_reflectance | spectrum, rgb, float, texture | 1                     | factor on the glossy lobe, in [0, 1] (not physical) |
-// | int_ior              | float or string               | polypropylene (1.49)  | coating index; a number or a Mitsuba name |
-// | ext_ior              | float or string               | air (1.000277)        | exterior index, same forms       |
-// | nonlinear            | boolean                       | false                 | internal scattering with ρ: 1 − ρ R_int instead of 1 − R_int |
-// | distribution         | string                        | beckmann              | beckmann (as Mitsuba 3) or ggx (microfacet.h) |
-// | alpha                | float                         | 0.1                   | roughness (≥ 0, raised to 1e-4); isotropic only |
-// | sample_visible       | boolean                       | true                  | sample visible normals (microfacet.h) or D(m) cos θm |
+// Parameters: docs/plugins.md (generated from the plugin registry, which is what the
+// scene loader reads).
 //
 //   <bsdf type="roughplastic">
 //     <float name="alpha" value="0.1"/><float name="int_ior" value="1.5"/>

@@ -27,12 +27,8 @@
 // Absorption inside the slab is not modelled (`sigma_a` is a `dielectric` parameter only): a
 // thin pane has no interior path length to attenuate over.
 //
-// | parameter              | type                 | default        | meaning                         |
-// |------------------------|----------------------|----------------|---------------------------------|
-// | int_ior                | float, string or spectrum | bk7 (1.5046) | index of the slab; every form of `dielectric`'s int_ior (a number, a Mitsuba name, "glass:<name>", a nested sellmeier/cauchy spectrum, a tabulated spectrum) |
-// | ext_ior                | same                 | air (1.000277) | index around the slab           |
-// | specular_reflectance   | spectrum, rgb, float | 1              | factor on reflection, in [0, 1] (not physical, as Mitsuba) |
-// | specular_transmittance | spectrum, rgb, float | 1              | factor on transmission, in [0, 1]; a band-pass filter with a tabulated spectrum |
+// Parameters: docs/plugins.md (generated from the plugin registry, which is what the
+// scene loader reads).
 //
 //   <bsdf type="thindielectric"><string name="int_ior" value="glass:bk7"/></bsdf>
 //   <bsdf type="thindielectric">

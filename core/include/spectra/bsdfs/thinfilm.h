@@ -29,14 +29,8 @@
 // does; a reflection never does, and a thin-walled film never does. A dispersive `roughdielectric`
 // base terminates them at every reflection and refraction, as the bare one does.
 //
-// | parameter   | type                  | default  | meaning                                          |
-// |-------------|-----------------------|----------|--------------------------------------------------|
-// | thickness   | float or texture      | required | film thickness in nm, in [0, 20000]; a texture gives it per point (eval_float, in nm) |
-// | film_ior    | float, string         | 1.33     | film index: a number, a Mitsuba name (water, ...), "glass:<name>" (dispersive), as dielectric's int_ior |
-// | film_k      | float or spectrum     | 0        | film extinction coefficient k ≥ 0 (absorbing film) |
-// | ext_ior     | float, string         | 1        | exterior index, same forms as film_ior           |
-// | thin_walled | boolean               | false    | free-standing film with ext_ior on both sides (no base) |
-// | (child)     | bsdf                  | none     | the base: dielectric, conductor, roughdielectric or roughconductor |
+// Parameters: docs/plugins.md (generated from the plugin registry, which is what the
+// scene loader reads).
 //
 // Cost: a scene without a thinfilm never runs film optics (the bases hold a null term). A film
 // costs one airy_film_lanes per sample, all four hero wavelengths at once (airy_film.h;

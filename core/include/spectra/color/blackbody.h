@@ -11,14 +11,8 @@
 //
 // Scene plugin `blackbody` (Mitsuba 3's `spectrum` plugin of that name, extended):
 //
-// | parameter     | type   | default | meaning                                                   |
-// |---------------|--------|---------|-----------------------------------------------------------|
-// | `temperature` | float  | —       | black-body temperature in kelvin, in [1, 1e7] (required)  |
-// | `normalize`   | string | `none`  | `none`: raw Planck radiance in W·m⁻²·sr⁻¹·nm⁻¹ (Mitsuba 3's |
-// |               |        |         | convention: no normalisation, 0 outside 360–830 nm);      |
-// |               |        |         | `peak`: maximum over 360–830 nm is 1;                     |
-// |               |        |         | `luminance`: ∫B·ȳ dλ / ∫ȳ dλ = 1 (CIE 1931 Y = 1)          |
-// | `scale`       | float  | 1       | factor applied after normalisation, finite and ≥ 0        |
+// Parameters: docs/plugins.md (generated from the plugin registry, which is what the
+// scene loader reads).
 //
 //   <shape type="rectangle">
 //     <emitter type="area">

@@ -49,32 +49,24 @@ class Emitter {
 };
 
 // `area`: uniform radiance from the front side of its shape.
-// | parameter | type            | meaning                             |
-// |-----------|-----------------|-------------------------------------|
-// | radiance  | spectrum or rgb | emitted radiance, W·m⁻²·sr⁻¹·nm⁻¹   |
+// Parameters: docs/plugins.md (generated from the plugin registry, which is what the
+// scene loader reads).
 std::shared_ptr<Emitter> make_area_emitter(std::shared_ptr<Spectrum> radiance, const Shape* shape);
 
 // `constant`: uniform radiance from every direction. Sampled uniformly over the sphere.
-// | parameter | type            | meaning            |
-// |-----------|-----------------|--------------------|
-// | radiance  | spectrum or rgb | emitted radiance   |
+// Parameters: docs/plugins.md (generated from the plugin registry, which is what the
+// scene loader reads).
 std::shared_ptr<Emitter> make_constant_emitter(std::shared_ptr<Spectrum> radiance);
 
 // `point`: an isotropic point light (Mitsuba 3's parameters).
-// | parameter | type            | meaning                                               |
-// |-----------|-----------------|-------------------------------------------------------|
-// | intensity | spectrum or rgb | radiant intensity, W·sr⁻¹·nm⁻¹ (rgb: times D65)        |
-// | position  | point           | where it is (or the translation of `to_world`)        |
+// Parameters: docs/plugins.md (generated from the plugin registry, which is what the
+// scene loader reads).
 std::shared_ptr<Emitter> make_point_emitter(std::shared_ptr<Spectrum> intensity, Vec3 position);
 
 // `envmap`: an environment map in latitude–longitude layout (Mitsuba 3's plugin and conventions),
 // importance sampled; see core/src/emitters/envmap.cpp for the mapping and the sampling.
-// | parameter | type      | default  | meaning                                                 |
-// |-----------|-----------|----------|---------------------------------------------------------|
-// | filename  | string    | required | OpenEXR (or PNG) image, relative to the scene folder     |
-// | scale     | float     | 1        | factor on the radiance                                  |
-// | to_world  | transform | identity | rotation of the map (its +y is the map's zenith, row 0)  |
-// | mis_compensation | boolean | false | Mitsuba's sampling option; accepted, not applied        |
+// Parameters: docs/plugins.md (generated from the plugin registry, which is what the
+// scene loader reads).
 //
 //   <emitter type="envmap"><string name="filename" value="sky.exr"/><float name="scale" value="2"/></emitter>
 //

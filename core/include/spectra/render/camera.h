@@ -2,14 +2,8 @@
 // `perspective`: a pinhole camera (Mitsuba 3 conventions). Camera space looks down +z with +y
 // up; the image's left edge is camera +x, as Mitsuba's `lookat` sets it up.
 //
-// | parameter | type      | default | meaning                                                  |
-// |-----------|-----------|---------|----------------------------------------------------------|
-// | fov       | float     | —       | field of view in degrees along `fov_axis`                 |
-// | fov_axis  | string    | x       | x, y, diagonal, smaller or larger                        |
-// | near_clip | float     | 0.01    | distance (scene units) before which nothing is seen       |
-// | far_clip  | float     | 10000   | distance beyond which nothing is seen                     |
-// | focus_distance | float | far_clip | accepted for Mitsuba compatibility; a pinhole ignores it |
-// | to_world  | transform | identity| camera to world                                          |
+// Parameters: docs/plugins.md (generated from the plugin registry, which is what the
+// scene loader reads).
 //
 //   <sensor type="perspective"><float name="fov" value="40"/> ...</sensor>
 #include <string>

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "spectra/color/cie.h"
 #include "spectra/render/image.h"
 #include "spectra/color/sampled_spectrum.h"
 #include "spectra/color/sampled_wavelengths.h"
@@ -48,6 +49,7 @@ struct PixelFilter {
 constexpr int kMaxFilmSide = 16384;             // pixels per side
 constexpr int64_t kMaxFilmPixels = 1ll << 28;   // width·height
 constexpr int kMaxSpectralBins = 470;           // 1 nm bins over [360, 830] nm
+constexpr int kMaxFilterRadiusPx = 16;          // keeps a sample's footprint bounded
 
 struct FilmSettings {
   int width = 768, height = 576;
@@ -64,16 +66,11 @@ class FilmTile {
   // film_pos in continuous pixel coordinates (pixel (i,j) spans [i,i+1)×[j,j+1)).
   void add_sample(Vec2 film_pos, const SampledSpectrum& radiance,
                   const SampledWavelengths& wavelengths);
-  // add_sample of one sample's radiance for each of `count` tiles of identical bounds and
-  // settings (one film per point of a one-pass sweep), radiance[k] to tiles[k]: the filter
-  // weights and colour-matching values are computed once. Each tile gets what its add_sample
-  // would give it.
-  static void add_sample_to_each(FilmTile* tiles, int count, Vec2 film_pos, const SampledSpectrum* radiance,
-                                 const SampledWavelengths& wavelengths);
   int64_t invalid_samples() const { return invalid_samples_; }
 
  private:
   friend class Film;
+  friend class FilmTileGroup;
   const FilmSettings* settings_;
   int x0_, y0_, x1_, y1_;  // pixel bounds including the margin
   int core_x0_, core_y0_, core_x1_, core_y1_;  // the bounds asked for, without the margin
@@ -93,7 +90,36 @@ class FilmTile {
   float inv_bin_width_nm_ = 0;
 
   float filter_1d(float d) const;
-  void splat(int px, int py, double weight, Vec3 xyz, const int* bin, const float* value);
+
+  // Where a sample lands, which depends only on its position, its wavelengths and the tile's
+  // bounds and settings: its spectral bins (-1: none) and the pixels its filter reaches, with
+  // one separable weight per column and row.
+  struct Footprint {
+    int bin[kNumWavelengths] = {-1, -1, -1, -1};
+    bool reaches = false;  // false also for a NaN position
+    int ix0 = 0, ix1 = -1, iy0 = 0, iy1 = -1;
+    float wx[2 * kMaxFilterRadiusPx + 2] = {}, wy[2 * kMaxFilterRadiusPx + 2] = {};
+  };
+  Footprint footprint(Vec2 film_pos, const SampledWavelengths& wavelengths) const;
+  // The sample's XYZ and, with spectral bins, its value per hero wavelength (`value`, zero
+  // outside the bins). False, counted as invalid, when anything is not finite: one bad path must
+  // not poison a pixel, so the whole sample is dropped, weight included.
+  bool sample_value(const SampledSpectrum& radiance, const cie::XyzFromSamples& to_xyz,
+                    const SampledWavelengths& wavelengths, const Footprint& at, Vec3* xyz, float* value);
+  // Calls splat(px, py, weight) for every pixel the footprint reaches.
+  template <class Splat>
+  static void for_each_pixel(const Footprint& at, bool single_pixel, Splat&& splat) {
+    if (single_pixel) return splat(at.ix0, at.iy0, 1.0);
+    for (int y = at.iy0; y <= at.iy1; ++y) {
+      if (at.wy[y - at.iy0] == 0.0f) continue;
+      for (int x = at.ix0; x <= at.ix1; ++x) {
+        const float w = at.wx[x - at.ix0] * at.wy[y - at.iy0];
+        if (w != 0.0f) splat(x, y, double(w));
+      }
+    }
+  }
+  size_t pixel_index(int px, int py) const { return size_t(py - y0_) * size_t(x1_ - x0_) + size_t(px - x0_); }
+  void splat_bins(size_t pixel, double weight, const int* bin, const float* value);
 };
 
 class Film {

@@ -39,20 +39,14 @@ class Integrator {
 };
 
 // `path`: unidirectional path tracing with next-event estimation and multiple importance
-// sampling (power heuristic), Mitsuba 3's semantics:
-// | parameter | type    | default | meaning                                                      |
-// |-----------|---------|---------|--------------------------------------------------------------|
-// | max_depth | integer | -1      | longest path in segments, the camera ray included; -1: no limit |
-// | rr_depth  | integer | 5       | depth from which Russian roulette may end paths              |
-// | hide_emitters | boolean | false | emitters seen directly by the camera appear black          |
+// sampling (power heuristic), Mitsuba 3's semantics.
+// Parameters: docs/plugins.md (generated from the plugin registry, which is what the
+// scene loader reads).
 std::unique_ptr<Integrator> make_path_integrator(int max_depth, int rr_depth, bool hide_emitters);
 
 // `direct`: direct illumination only, by MIS of emitter and BSDF sampling.
-// | parameter       | type    | default | meaning                              |
-// |-----------------|---------|---------|--------------------------------------|
-// | emitter_samples | integer | 1       | light samples per shading point      |
-// | bsdf_samples    | integer | 1       | BSDF samples per shading point       |
-// | hide_emitters   | boolean | false   | emitters seen directly appear black  |
+// Parameters: docs/plugins.md (generated from the plugin registry, which is what the
+// scene loader reads).
 std::unique_ptr<Integrator> make_direct_integrator(int emitter_samples, int bsdf_samples,
                                                    bool hide_emitters);
 

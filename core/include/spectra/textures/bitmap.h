@@ -15,14 +15,8 @@
 // with raw = true, in which case its luminance is used; Mitsuba refuses the other cases as well.
 // A reflectance texel outside [0, 1] (or any NaN/infinite texel) is refused, naming the texel.
 //
-// | parameter   | type      | default  | meaning                                            |
-// |-------------|-----------|----------|----------------------------------------------------|
-// | filename    | string    | required | PNG or OpenEXR file, relative to the scene folder   |
-// | filter_type | string    | bilinear | bilinear or nearest                                |
-// | wrap_mode   | string    | repeat   | repeat, mirror or clamp                            |
-// | raw         | boolean   | false    | take the stored values as they are (no sRGB decoding, no spectral upsampling) |
-// | to_uv       | transform | none     | map of (u, v) before the lookup (z row/col dropped) |
-// | format, accel | string, boolean | | Mitsuba's storage and GPU options; accepted, no effect here |
+// Parameters: docs/plugins.md (generated from the plugin registry, which is what the
+// scene loader reads).
 //
 //   <texture type="bitmap" name="reflectance">
 //     <string name="filename" value="textures/wood.png"/>

@@ -27,17 +27,8 @@
 //   h = clamp(top_nm · D(θ) + swirl_nm · n, min_nm, max_nm),
 // so min_value() = min_nm and max_value() = max_nm bound it everywhere.
 //
-// | parameter   | type    | default | meaning                                                   |
-// |-------------|---------|---------|-----------------------------------------------------------|
-// | top_nm      | float   | 250     | drainage thickness at the top (θ = 0), nm, > 0            |
-// | min_nm      | float   | 10      | lower clamp, nm, ≥ 0                                      |
-// | max_nm      | float   | 1500    | upper clamp (the pool at the bottom), nm, ≤ 20000, > min_nm |
-// | swirl_nm    | float   | 120     | swirl amplitude, nm, ≥ 0 (0: drainage only)               |
-// | swirl_scale | float   | 2.5     | swirl frequency on the unit sphere, > 0                   |
-// | swirl_warp  | float   | 1.5     | domain-warp strength (how curled the swirls are), ≥ 0      |
-// | seed        | integer | 0       | picks another, equally deterministic, swirl pattern        |
-// | center      | point   | 0, 0, 0 | the bubble's centre, world space                          |
-// | up          | vector  | 0, 1, 0 | the direction against gravity                             |
+// Parameters: docs/plugins.md (generated from the plugin registry, which is what the
+// scene loader reads).
 //
 //   <bsdf type="thinfilm"><boolean name="thin_walled" value="true"/>
 //     <texture name="thickness" type="bubble_thickness">

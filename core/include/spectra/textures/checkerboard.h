@@ -4,11 +4,8 @@
 // lie on the same side of ½ (both ≤ ½ or both > ½) and color1 elsewhere, so the untransformed
 // unit square holds 2 × 2 squares.
 //
-// | parameter | type                          | default | meaning                         |
-// |-----------|-------------------------------|---------|---------------------------------|
-// | color0    | spectrum, rgb, float, texture | 0.4     | value on the squares of (0, 0)  |
-// | color1    | spectrum, rgb, float, texture | 0.2     | value on the other squares      |
-// | to_uv     | transform                     | none    | map of (u, v); z row/col dropped |
+// Parameters: docs/plugins.md (generated from the plugin registry, which is what the
+// scene loader reads).
 //
 // The colours take the role of the parameter the checkerboard is given to (a reflectance is
 // bounded to [0, 1], a float parameter reads their scalar value).

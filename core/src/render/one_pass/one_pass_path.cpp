@@ -43,7 +43,11 @@ class OnePassPathIntegrator final : public OnePassIntegrator {
   void Li(const RenderScene& scene, const SweepPoints& points, const Ray& camera_ray, SampledWavelengths& w,
           Sampler& sampler, PathStats& stats, SampledSpectrum* L) const override {
     const int n = points.count();
-    std::vector<SampledSpectrum> beta(static_cast<size_t>(n), SampledSpectrum(1.0f));
+    // Per thread and reused from sample to sample, as are the path's scratch buffers: a path
+    // allocates nothing once the thread has rendered its first.
+    thread_local std::vector<SampledSpectrum> beta;
+    thread_local PathBuffers buffers;
+    beta.assign(size_t(n), SampledSpectrum(1.0f));
     for (int k = 0; k < n; ++k) L[k] = SampledSpectrum(0.0f);
     bool varied = false;
     PathState path;
@@ -51,7 +55,7 @@ class OnePassPathIntegrator final : public OnePassIntegrator {
     path.prev_p = camera_ray.o;
     path.beta = beta.data();
     path.varied = &varied;
-    trace(scene, points, path, w, sampler, stats, L);
+    trace(scene, points, path, w, sampler, stats, L, buffers);
   }
 
  private:
@@ -150,17 +154,22 @@ class OnePassPathIntegrator final : public OnePassIntegrator {
     const int n = points.count();
     const Bsdf& bsdf = *si.shape->bsdf;
     const bool varies = points.bsdf_varies(shape);
-    std::vector<DeltaLobes> lobes;
+    // Per thread, reused from split to split: a branch never splits again (may_split), so
+    // nothing below re-enters split on this thread.
+    thread_local std::vector<DeltaLobes> lobes;
+    thread_local std::vector<SampledSpectrum> branch_beta, branch_L, split_L;
+    thread_local Weights weight;
+    thread_local PathBuffers branch_buffers;
     if (varies) {
       lobes.resize(size_t(n));
       bsdf.sample_delta_lobes_for_each(points.bsdfs(shape), n, si, wi, u_dir, w, lobes.data());
     } else {
-      lobes.push_back(bsdf.sample_delta_lobes(si, wi, u_dir, w));
+      lobes.assign(1, bsdf.sample_delta_lobes(si, wi, u_dir, w));
     }
-    std::vector<SampledSpectrum> branch_beta(static_cast<size_t>(n)), branch_L(static_cast<size_t>(n)),
-        split_L(static_cast<size_t>(n), SampledSpectrum(0.0f));
+    branch_beta.resize(size_t(n));
+    branch_L.resize(size_t(n));
+    split_L.assign(size_t(n), SampledSpectrum(0.0f));
     for (int b = 0; b < 2; ++b) {
-      Weights weight;
       weight.varies = varies;
       if (varies) weight.per_point.assign(size_t(n), SampledSpectrum(0.0f));
       const BsdfSample* bs = nullptr;
@@ -182,7 +191,7 @@ class OnePassPathIntegrator final : public OnePassIntegrator {
       branch.may_split = false;
       if (!advance(branch, n, si, bsdf, *bs, weight, shape, sampler)) continue;
       for (int k = 0; k < n; ++k) branch_L[size_t(k)] = SampledSpectrum(0.0f);
-      trace(scene, points, branch, wb, sampler, stats, branch_L.data());
+      trace(scene, points, branch, wb, sampler, stats, branch_L.data(), branch_buffers);
       for (int k = 0; k < n; ++k) split_L[size_t(k)] += for_parent_wavelengths(branch_L[size_t(k)], wb, w);
     }
     // Added once both branches are summed, as PathIntegrator::shade adds split()'s result.
@@ -376,12 +385,19 @@ class OnePassPathIntegrator final : public OnePassIntegrator {
     return advance(p, n, *si, bsdf, *bs, bsdf_weight, shape, sampler);
   }
 
-  void trace(const RenderScene& scene, const SweepPoints& points, PathState& p, SampledWavelengths& w, Sampler& sampler,
-             PathStats& stats, SampledSpectrum* L) const {
-    const int n = points.count();
+  // What trace() keeps between the vertices of one path, owned by its caller so that it can be
+  // reused from path to path.
+  struct PathBuffers {
     Scratch scratch;
-    scratch.start_path(points, scene);
     PendingLight light;
+  };
+
+  void trace(const RenderScene& scene, const SweepPoints& points, PathState& p, SampledWavelengths& w, Sampler& sampler,
+             PathStats& stats, SampledSpectrum* L, PathBuffers& buffers) const {
+    const int n = points.count();
+    Scratch& scratch = buffers.scratch;
+    scratch.start_path(points, scene);
+    PendingLight& light = buffers.light;
     for (bool alive = true; alive;) {
       const auto si = scene.intersect(p.ray);
       ++stats.rays;
@@ -400,11 +416,13 @@ class OnePassPathIntegrator final : public OnePassIntegrator {
                  Sampler* const* samplers, int count, SampledSpectrum* L, bool* same, PathStats& stats) const override {
     const int n = points.count();
     bool varied[kRayPacketSize] = {};
-    std::vector<SampledSpectrum> beta(size_t(kRayPacketSize) * n, SampledSpectrum(1.0f));
+    // Per thread, reused from packet to packet (see Li).
+    thread_local std::vector<SampledSpectrum> beta;
+    thread_local PendingLight lights[kRayPacketSize];
+    thread_local Scratch scratch[kRayPacketSize];
+    beta.assign(size_t(kRayPacketSize) * n, SampledSpectrum(1.0f));
     PathState p[kRayPacketSize];
     Ray rays[kRayPacketSize];
-    PendingLight lights[kRayPacketSize];
-    Scratch scratch[kRayPacketSize];
     for (int i = 0; i < count; ++i) {
       p[i].ray = rays[i] = camera_rays[i];
       p[i].prev_p = camera_rays[i].o;
