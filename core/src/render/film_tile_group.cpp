@@ -17,8 +17,7 @@ FilmTileGroup::FilmTileGroup(std::vector<FilmTile> tiles) : tiles_(std::move(til
     if (!same) throw std::invalid_argument("FilmTileGroup: the tiles differ in bounds or settings");
   }
   xyzw_.assign(first.xyzw_.size() * tiles_.size(), 0.0);
-  xyz_.resize(tiles_.size());
-  valid_.resize(tiles_.size());
+  sample_.resize(4 * tiles_.size());
 }
 
 void FilmTileGroup::add_sample(Vec2 film_pos, const SampledSpectrum* radiance,
@@ -32,21 +31,29 @@ void FilmTileGroup::add_sample(Vec2 film_pos, const SampledSpectrum* radiance,
   thread_local std::vector<float> values;
   if (first.bins_ > 0) values.assign(n * kNumWavelengths, 0.0f);
   float no_bins[kNumWavelengths] = {};
-  for (size_t k = 0; k < n; ++k)
-    valid_[k] = tiles_[k].sample_value(radiance[k], to_xyz, wavelengths, at, &xyz_[k],
-                                       first.bins_ > 0 ? &values[k * kNumWavelengths] : no_bins);
+  // The sample's X, Y, Z and weight factor per point, zero for a point whose sample is invalid:
+  // adding 0 leaves its sums as they are, bit for bit, and keeps the loop below branch-free.
+  double* x = &sample_[0];
+  double* y = x + n;
+  double* z = y + n;
+  double* one = z + n;
+  for (size_t k = 0; k < n; ++k) {
+    Vec3 xyz;
+    const bool valid = tiles_[k].sample_value(radiance[k], to_xyz, wavelengths, at, &xyz,
+                                              first.bins_ > 0 ? &values[k * kNumWavelengths] : no_bins);
+    x[k] = valid ? double(xyz.x) : 0.0;
+    y[k] = valid ? double(xyz.y) : 0.0;
+    z[k] = valid ? double(xyz.z) : 0.0;
+    one[k] = valid ? 1.0 : 0.0;
+  }
   if (!at.reaches) return;
-  FilmTile::for_each_pixel(at, first.single_pixel_box_, [&](int x, int y, double weight) {
-    const size_t pixel = first.pixel_index(x, y);
-    double* p = &xyzw_[4 * n * pixel];
-    for (size_t k = 0; k < n; ++k, p += 4) {
-      if (!valid_[k]) continue;
-      p[0] += weight * xyz_[k].x;
-      p[1] += weight * xyz_[k].y;
-      p[2] += weight * xyz_[k].z;
-      p[3] += weight;
-      if (first.bins_ > 0) tiles_[k].splat_bins(pixel, weight, at.bin, &values[k * kNumWavelengths]);
-    }
+  FilmTile::for_each_pixel(at, first.single_pixel_box_, [&](int px, int py, double weight) {
+    const size_t pixel = first.pixel_index(px, py);
+    double* sums = &xyzw_[4 * n * pixel];  // X[n], Y[n], Z[n], W[n]
+    for (size_t c = 0; c < 4 * n; ++c) sums[c] += weight * sample_[c];
+    if (first.bins_ > 0)
+      for (size_t k = 0; k < n; ++k)
+        if (one[k] != 0.0) tiles_[k].splat_bins(pixel, weight, at.bin, &values[k * kNumWavelengths]);
   });
 }
 
@@ -55,7 +62,7 @@ std::vector<FilmTile> FilmTileGroup::release() && {
   const size_t pixels = tiles_[0].xyzw_.size() / 4;
   for (size_t pixel = 0; pixel < pixels; ++pixel)
     for (size_t k = 0; k < n; ++k)
-      for (int c = 0; c < 4; ++c) tiles_[k].xyzw_[4 * pixel + c] += xyzw_[4 * (n * pixel + k) + c];
+      for (size_t c = 0; c < 4; ++c) tiles_[k].xyzw_[4 * pixel + c] += xyzw_[4 * n * pixel + c * n + k];
   return std::move(tiles_);
 }
 

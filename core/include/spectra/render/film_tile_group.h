@@ -1,8 +1,9 @@
 #pragma once
 // The tiles of one image region for every point of a one-pass sweep: each sample carries one
 // radiance per point, and all of them land on the same pixels with the same filter weights.
-// The group keeps the points' sums of a pixel side by side (pixel-major, then point), so one
-// sample's splat walks one contiguous block instead of a block in each point's tile, and hands
+// The group keeps the points' sums of a pixel side by side (pixel-major, then channel, then
+// point), so one sample's splat is one vector loop over a contiguous block instead of a block in
+// each point's tile, and hands
 // each tile its sums at release(). Each tile then holds what FilmTile::add_sample of its own
 // radiances would have given it.
 #include <vector>
@@ -24,9 +25,8 @@ class FilmTileGroup {
 
  private:
   std::vector<FilmTile> tiles_;
-  std::vector<double> xyzw_;  // per stored pixel, per tile: X, Y, Z, weight
-  std::vector<Vec3> xyz_;     // per tile, the current sample's; scratch
-  std::vector<unsigned char> valid_;
+  std::vector<double> xyzw_;    // per stored pixel: X, Y and Z of every tile, then the weights
+  std::vector<double> sample_;  // the current sample's, in the same layout; scratch
 };
 
 }  // namespace spectra
