@@ -78,7 +78,7 @@ int serve_command(int argc, char** argv) {
   };
 
   // Under a file size limit (ulimit -f) a write past it raises SIGXFSZ, which ends the process:
-  // ignored, the write fails with EFBIG and only the job that made it fails (issue 15 fault test).
+  // ignored, the write fails with EFBIG and only the job that made it fails (service_fault_test).
   signal(SIGXFSZ, SIG_IGN);
 
   // Signals go to the sigwait below: blocked here, before any thread starts, so every gRPC and

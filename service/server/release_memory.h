@@ -2,7 +2,7 @@
 // Gives freed heap memory back to the system. glibc keeps what a thread frees in that thread's
 // malloc arena for reuse, and a server's validation runs on many threads (gRPC's, TBB's): after
 // a refused request of a few megabytes each arena kept its share, and the server's resident
-// memory grew with every one (115 to 195 MiB over ten of each of issue 15's hostile inputs).
+// memory grew with every refusal (bench/README, "Server memory after hostile requests").
 #if defined(__GLIBC__)
 #include <malloc.h>
 #endif

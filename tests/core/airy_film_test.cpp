@@ -1,5 +1,5 @@
 // The Airy thin film against independent references: tmm (tools/tmm_reference.py, every hard case
-// of issue 5), the bare interface at zero thickness and for index-matched films, the
+// it covers), the bare interface at zero thickness and for index-matched films, the
 // quarter-wave anti-reflection closed form, Airy's closed form for a free-standing plate
 // (Born & Wolf §7.6.1), energy conservation, total internal reflection and grazing incidence.
 #include "spectra/optics/airy_film.h"

@@ -337,8 +337,8 @@ TEST(Envmap, BadInputsAreRefusedNamingFileAndTexel) {
   EXPECT_NE(env_error_at(R"(<string name="filename" value="ok.exr"/><float name="scale" value="-1"/>)").find("scale"),
             std::string::npos);
 
-  // A finite texel times a finite scale can still overflow a path sample to Inf and NaN
-  // (issue 15, finding 17): refused above kMaxEmittedValue, naming the texel.
+  // A finite texel times a finite scale can still overflow a path sample to Inf and NaN:
+  // refused above kMaxEmittedValue, naming the texel.
   const std::string bright = env_error_at(R"(<string name="filename" value="ok.exr"/><float name="scale" value="1e20"/>)");
   EXPECT_NE(bright.find("texel (0, 0) = (1, 1, 1) times scale 1e+20 emits more than the largest radiance allowed"),
             std::string::npos) << bright;

@@ -1,7 +1,7 @@
 // The interference colour of a soap film (n = 1.33, normal incidence, D65, CIE 1931 2°), as the
 // renderer computes it (float airy_film per wavelength, core's CIE tables), against XYZ computed
 // independently with tmm and numpy (tools/tmm_reference.py colour), for every thickness from 0 to
-// 1500 nm in 10 nm steps: CIEDE2000 ≤ 0.1, issue 5's criterion. CIEDE2000 itself is checked on
+// 1500 nm in 10 nm steps: CIEDE2000 ≤ 0.1, the acceptance bound of the film colours. CIEDE2000 itself is checked on
 // the test pairs published with it.
 #include <gtest/gtest.h>
 

@@ -19,7 +19,7 @@
 // film (Bsdf::split_delta_lobes, once per path); what is left is the spread of the four hero
 // wavelengths, a few percent per sample (printed), so 16×16 pixels × 128 spp resolve ~0.01.
 // The test asserts:
-//   - CIEDE2000 ≤ 0.1 to tmm at every thickness, both configurations (issue 5's criterion), and
+//   - CIEDE2000 ≤ 0.1 to tmm at every thickness, both configurations, and
 //     a seed-to-seed spread far below that (so the check resolves it);
 //   - the same renders with a 1.36 film, and the naive two-beam formula of the original project as
 //     the reference, exceed 0.1 (the test can fail);

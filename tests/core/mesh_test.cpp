@@ -209,7 +209,7 @@ TEST_F(MeshTest, ObjErrorsNameTheFile) {
                     "a face of object 'disc' has more than 255 corners");
 }
 
-// tinyobjloader reads a non-number as 0 and wraps indices past 2^31 (issue 15, finding 17): the
+// tinyobjloader reads a non-number as 0 and wraps indices past 2^31: the
 // PLY reader refuses NaN, so OBJ must too, and an index is reported as written.
 TEST_F(MeshTest, ObjNumbersAreCheckedAsWritten) {
   const std::string tri = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";

@@ -1,5 +1,5 @@
 // `$name` lookup (core/src/scene/parameter_table.h): Mitsuba's longest-match rule, and a cost
-// linear in the text, whatever the number of parameters (issue 15, finding 2).
+// linear in the text, whatever the number of parameters (many `$` uses once cost seconds).
 #include "scene/parameter_table.h"
 
 #include <gtest/gtest.h>

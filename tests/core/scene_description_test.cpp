@@ -381,8 +381,7 @@ TEST(SceneDescription, PathsInsideAResourceFolder) {
   const auto d = load_scene_description(dir + "/scenes/hello.xml", {}, dir);
   EXPECT_EQ(d.root->children_of("shape").at(0)->get_path("filename"), scene::resolved(teapot));
   // Without a sandbox the allowed folder is the scene's own: the scene parses (so that
-  // referenced_files() can name the file) but the mesh outside it is refused (issue 15,
-  // finding 14).
+  // referenced_files() can name the file) but the mesh outside it is refused.
   const auto own = load_scene_description(dir + "/scenes/hello.xml");
   EXPECT_ERROR_HAS(error_of([&] { own.root->children_of("shape").at(0)->get_path("filename"); }),
                    "hello.xml:31: parameter 'filename' of shape 'ply': 'meshes/teapot.ply' resolves to '" +

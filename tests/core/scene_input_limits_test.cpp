@@ -1,7 +1,7 @@
 // The InputLimits of the scene loader (spectra/scene/input_limits.h): inputs of a few kilobytes that
 // declare gigabytes (an include diamond, a PLY header of empty elements, a PNG of 8192² texels,
 // a zlib bomb, a sparse file) are refused from what they declare, before the memory is taken,
-// with an error naming the file and the limit (issue 15, findings 1, 2, 3 and 16).
+// with an error naming the file and the limit.
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 #include <zlib.h>
@@ -89,7 +89,7 @@ TEST(SceneInputLimits, IncludeCountAndExpandedBytesAreParameters) {
                    "d0.xml: scene file: the scene's XML");
 }
 
-// ---- mesh and image files (findings 2, 3 and 16) -------------------------------------------
+// ---- mesh and image files ------------------------------------------------------------------
 
 // Peak resident memory of this process so far, in bytes (Linux reports ru_maxrss in KiB).
 uint64_t peak_rss_bytes() {
@@ -98,7 +98,7 @@ uint64_t peak_rss_bytes() {
   return uint64_t(usage.ru_maxrss) * 1024;
 }
 
-// A file of `bytes` zeros that takes no disk space (a hole), as the issue's 3 GB "PLY".
+// A file of `bytes` zeros that takes no disk space (a hole), such as a 3 GB "PLY".
 fs::path write_sparse(const fs::path& path, uint64_t bytes) {
   write(path, "");
   fs::resize_file(path, bytes);
@@ -185,7 +185,7 @@ TEST(SceneInputLimits, MeshAndImageFilesOverMaxFileBytesAreRefused) {
       EXPECT_EQ(build_error_with(dir.path(), c.body, limits), "") << c.file;
     }
   }
-  // The issue's sparse OBJ (64 GB there) is refused from its size, without reading a line.
+  // A sparse OBJ of 64 GB is refused from its size, without reading a line.
   write_sparse(dir.path() / "sparse.obj", uint64_t(64) << 20);
   InputLimits limits;
   limits.max_file_bytes = uint64_t(32) << 20;
@@ -195,7 +195,7 @@ TEST(SceneInputLimits, MeshAndImageFilesOverMaxFileBytesAreRefused) {
 
 TEST(SceneInputLimits, PlyHeaderElementsAndPropertiesAreBounded) {
   test::TempFolder dir("limits_ply_header");
-  // The issue's 1.7 MB header of 100,000 empty elements took 11.4 s.
+  // A 1.7 MB header of 100,000 empty elements took 11.4 s.
   std::string header = "ply\nformat ascii 1.0\n";
   for (int i = 0; i < 100000; ++i) header += "element e" + std::to_string(i) + " 0\n";
   write(dir.path() / "elements.ply", header + "end_header\n");
@@ -267,7 +267,7 @@ std::vector<uint8_t> read_bytes(const fs::path& path) {
 
 TEST(SceneInputLimits, DeclaredImageTexelsAreCheckedAgainstMaxImageTexels) {
   test::TempFolder dir("limits_texels");
-  // The issue's 196 KB PNG of 8192² took 1.83 GB.
+  // A 196 KB PNG of 8192² once took 1.83 GB.
   test::write_bytes((dir.path() / "huge.png").string(), png_declaring(8192, 8192));
   test::write_bytes((dir.path() / "grey.png").string(),
                     test::encode_png(16, 16, 1, 8, std::vector<uint32_t>(256, 128)));
@@ -357,7 +357,7 @@ TEST(SceneInputLimits, DeclaredSizesOfTheWholeSceneAreSummedAgainstMaxSceneBytes
   EXPECT_ERROR_HAS(m, "bytes the scene's meshes, images and film already take exceeds max_scene_bytes = " +
                           std::to_string(film + 2 * mesh - 1));
 
-  // The issue's 8192² PNG under a raised texel limit: refused from its header, before decoding
+  // The 8192² PNG under a raised texel limit: refused from its header, before decoding
   // (which took 1.83 GB).
   test::write_bytes((dir.path() / "huge.png").string(), png_declaring(8192, 8192));
   limits = InputLimits{};

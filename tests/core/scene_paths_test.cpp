@@ -1,7 +1,7 @@
 // The folder rule of core/src/scene/scene_paths.cpp (require_inside_root): every file a scene
 // reads must resolve, symbolic links followed, inside the allowed folder (the sandbox a server
 // passes, else the scene folder). Before it, the CLI followed a symbolic link or a `<path
-// value="..">` folder out of the scene folder and loaded what it found (issue 15, finding 14).
+// value="..">` folder out of the scene folder and loaded what it found.
 #include <gtest/gtest.h>
 
 #include <filesystem>

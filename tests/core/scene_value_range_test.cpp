@@ -1,7 +1,7 @@
 // Values that parse as numbers but that the renderer cannot represent or would misread: a
 // nonzero size that underflows single precision, a scene version newer than the loader knows,
 // integers beyond the range of the parameter they set, emitter values whose products overflow.
-// Each must be refused with file:line, the parameter and the reason (issue 15, finding 17).
+// Each must be refused with file:line, the parameter and the reason.
 #include <gtest/gtest.h>
 
 #include <functional>

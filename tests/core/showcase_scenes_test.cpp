@@ -20,7 +20,7 @@ using namespace spectra;
 
 TEST(ShowcaseScenes, EveryOneRendersFiniteAndNonBlack) {
   const std::vector<std::string> scenes = test::showcase_scene_paths();
-  // The gallery scenes at the least; a missing one is a failure, not a skip.
+  // The gallery scenes at the least; a missing one is a failure, not a skip.
   for (const char* required : {"cbox.xml", "dispersion_sphere.xml", "bandpass_glass.xml", "blackbody_pair.xml",
                                "metals.xml", "morpho.xml", "soap_bubble.xml"})
     EXPECT_TRUE(fs::exists(fs::path(SPECTRA_SCENES_DIR) / required)) << required;

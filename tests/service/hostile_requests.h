@@ -1,5 +1,5 @@
 #pragma once
-// The cheap requests of issue 15's findings 1–3, each a few hundred kilobytes that once cost the
+// Cheap hostile requests, each a few hundred kilobytes that once cost the
 // server gigabytes or many CPU seconds: an include diamond, many `$` uses, a PLY header of
 // empty elements, a zlib bomb in a .serialized, and a PNG declaring 8192² texels. Shared by the
 // in-process budget suite and the loopback fault test, which sends them repeatedly.
@@ -94,8 +94,8 @@ inline v1::SubmitSweepRequest zlib_bomb_request(uint64_t count) {
   return r;
 }
 
-// Finding 3: a PNG whose header declares `side`² RGB texels, with next to no data (the
-// issue's 196 KB file of 8192² took 1.83 GB).
+// A PNG whose header declares `side`² RGB texels, with next to no data (the
+// 196 KB file of 8192² once took 1.83 GB).
 inline std::string png_declaring(uint32_t side) {
   const auto be32 = [](std::string& out, uint32_t v) {
     for (int s = 24; s >= 0; s -= 8) out.push_back(char(uint8_t(v >> s)));
@@ -126,7 +126,7 @@ inline v1::SubmitSweepRequest huge_png_request(uint32_t side) {
   return r;
 }
 
-// The five, sized as the issue found them, and how a server with the default limits but a job
+// The five, sized as they were first found, and how a server with the default limits but a job
 // memory budget (--max-job-memory-bytes) below 192 MiB refuses each. The bomb declares 8 Mi
 // vertices and triangles: 192 MiB inflated, within --max-mesh-bytes, so only the job's budget
 // stops it.

@@ -1,11 +1,11 @@
-// The loopback fault test (issue 15): the real `spectra serve` on a loopback port, with a
+// The loopback fault test: the real `spectra serve` on a loopback port, with a
 // temporary results folder, under the faults a server meets. A client killed mid-WatchJob, the
 // server killed (SIGKILL) mid-point and restarted on the same results, a full disk
-// (RLIMIT_FSIZE), and the cheap hostile inputs of findings 1–3 sent again and again. Nothing
+// (RLIMIT_FSIZE), and the cheap hostile inputs of hostile_requests.h sent again and again. Nothing
 // finished may be lost, no partial file may be listed as done, a job that could not write its
 // results never SUCCEEDS, and the server's memory comes back to its baseline.
 //
-// kHostileRepeats keeps this suite well under a minute. The issue's hundred of each is
+// kHostileRepeats keeps this suite well under a minute. A hundred of each is
 // bench/service_fault_repeats.sh, which runs this suite with SPECTRA_FAULT_REPEATS=100.
 #include <cstdlib>
 #include <map>

@@ -1,7 +1,7 @@
 // The `spectra serve` budgets of one request's scene (input_limit_flags.h, ServiceLimits): the
 // expanded XML, includes, file, mesh and image sizes, the job's memory from declared sizes, and
 // the time validation takes. Each refusal is RESOURCE_EXHAUSTED naming its flag, and comes
-// before the memory is taken (issue 15, findings 1–3 and "per-request budgets").
+// before the memory is taken.
 #include "hostile_requests.h"
 #include "service_fixture.h"
 

@@ -222,7 +222,7 @@ TEST(ServiceJobs, CancelWhileTheSceneBuildsEndsTheJobAtOnce) {
 }
 
 // Submission builds every point to validate it; a single point is not built a second time when
-// it runs (issue 15: "each point is built once when validated and again when it runs"). Its
+// it runs (it once was, doubling every one-point job's build time). Its
 // render is a 16x16 image at 1 spp, so its time is the build's if there is one.
 TEST(ServiceJobs, AValidatedPointIsNotBuiltAgain) {
   TempDir dir;
