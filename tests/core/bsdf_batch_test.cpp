@@ -1,5 +1,5 @@
-// Bsdf's batch calls (sample_for_each, sample_delta_lobes_for_each, eval_pdf_for_each), which a
-// one-pass sweep makes for all its points' BSDFs at a vertex, against each point's own call:
+// Bsdf's batch calls (sample_for_each, sample_delta_lobes_for_each, eval_pdf_for_each, and the same through
+// prepare_for_each's BsdfPoints), which a one-pass sweep makes for all its points' BSDFs at a vertex, against each point's own call:
 // they must agree bit for bit (the batch shares the thickness-independent optics of films that
 // differ only in thickness, airy_film_lanes_thicknesses, which runs the same two steps as
 // airy_film_lanes). Over thin-walled films (plain, absorbing, dispersive film_ior and ext_ior,
@@ -109,11 +109,13 @@ struct Counts {
   long calls = 0, mismatches = 0;
 };
 
-// Every batch call against the points' own calls over the whole grid.
-Counts compare_over_grid(const Points& p, bool eval_pdf, bool textured) {
+// Every batch call against the points' own calls over the whole grid: the lead's *_for_each
+// calls, or with `prepared` the same calls through Bsdf::prepare_for_each's BsdfPoints.
+Counts compare_over_grid(const Points& p, bool eval_pdf, bool textured, bool prepared) {
   Counts c;
   const int n = p.size();
   const Bsdf& lead = *p.ptrs[0];
+  const std::unique_ptr<BsdfPoints> points = lead.prepare_for_each(p.ptrs.data(), n);
   const size_t count = static_cast<size_t>(n);
   std::vector<std::optional<BsdfSample>> batch(count);
   std::vector<SampledWavelengths> batch_w(count);
@@ -129,7 +131,8 @@ Counts compare_over_grid(const Points& p, bool eval_pdf, bool textured) {
             const Vec3 wi = direction_at(theta, phi, below);
             for (const Vec2 u2 : u2s) {
               for (float u1 : {0.0f, 0.2f, 0.55f, 0.8f, DeltaLobes::kTransmissionU}) {
-                lead.sample_for_each(p.ptrs.data(), n, si, wi, u1, u2, w, batch.data(), batch_w.data());
+                if (prepared) points->sample(si, wi, u1, u2, w, batch.data(), batch_w.data());
+                else lead.sample_for_each(p.ptrs.data(), n, si, wi, u1, u2, w, batch.data(), batch_w.data());
                 for (int k = 0; k < n; ++k) {
                   SampledWavelengths wk = w;
                   const auto own = p.ptrs[size_t(k)]->sample(si, wi, u1, u2, wk);
@@ -137,7 +140,8 @@ Counts compare_over_grid(const Points& p, bool eval_pdf, bool textured) {
                   if (!same_bits(own, batch[size_t(k)]) || !same_bits(wk, batch_w[size_t(k)])) ++c.mismatches;
                 }
               }
-              lead.sample_delta_lobes_for_each(p.ptrs.data(), n, si, wi, u2, w, lobes.data());
+              if (prepared) points->sample_delta_lobes(si, wi, u2, w, lobes.data());
+              else lead.sample_delta_lobes_for_each(p.ptrs.data(), n, si, wi, u2, w, lobes.data());
               for (int k = 0; k < n; ++k) {
                 ++c.calls;
                 if (!same_bits(p.ptrs[size_t(k)]->sample_delta_lobes(si, wi, u2, w), lobes[size_t(k)])) ++c.mismatches;
@@ -147,7 +151,8 @@ Counts compare_over_grid(const Points& p, bool eval_pdf, bool textured) {
                 for (bool below_o : {false, true}) {
                   const Vec3 wo = direction_at(theta_o, phi + 150.0, below_o);
                   SampledWavelengths wb = w, wo_own = w;
-                  lead.eval_pdf_for_each(p.ptrs.data(), n, si, wi, wo, wb, f.data(), pdf.data());
+                  if (prepared) points->eval_pdf(si, wi, wo, wb, f.data(), pdf.data());
+                  else lead.eval_pdf_for_each(p.ptrs.data(), n, si, wi, wo, wb, f.data(), pdf.data());
                   for (int k = 0; k < n; ++k) {
                     const SampledSpectrum own_f = p.ptrs[size_t(k)]->eval(si, wi, wo, wo_own);
                     const float own_pdf = p.ptrs[size_t(k)]->pdf(si, wi, wo, wo_own);
@@ -163,9 +168,12 @@ Counts compare_over_grid(const Points& p, bool eval_pdf, bool textured) {
 
 void expect_exact(const std::vector<std::string>& xml, bool eval_pdf = false, bool textured = false) {
   const Points p = points_from(xml);
-  const Counts c = compare_over_grid(p, eval_pdf, textured);
-  EXPECT_GT(c.calls, 0);
-  EXPECT_EQ(c.mismatches, 0) << "of " << c.calls << " calls, first point " << p.ptrs[0]->to_string();
+  for (bool prepared : {false, true}) {
+    const Counts c = compare_over_grid(p, eval_pdf, textured, prepared);
+    EXPECT_GT(c.calls, 0);
+    EXPECT_EQ(c.mismatches, 0) << "of " << c.calls << (prepared ? " prepared" : " batch") << " calls, first point "
+                               << p.ptrs[0]->to_string();
+  }
 }
 
 // ------------------------------------------------------------------------------------ points

@@ -69,6 +69,16 @@ class ThinWalledBsdf final : public Bsdf {
     }, [&](int k) { out[k] = points[k]->sample_delta_lobes(si, wi, u2, w); });
   }
 
+  // Points that are all thin-walled films in one non-dispersive ambient: their terms are
+  // gathered once (FresnelTerm::prepare_for_each), and each vertex makes one batched call.
+  std::unique_ptr<BsdfPoints> prepare_for_each(const Bsdf* const* points, int n) const override {
+    if (!same_constant_ambient(points, n)) return Bsdf::prepare_for_each(points, n);
+    std::vector<const FresnelTerm*> terms(static_cast<size_t>(n));
+    for (int k = 0; k < n; ++k) terms[size_t(k)] = static_cast<const ThinWalledBsdf*>(points[k])->term_.get();
+    const auto& lead = static_cast<const ThinWalledBsdf&>(*points[0]);
+    return std::make_unique<Films>(points, lead.constant_ambient_, lead.term_->prepare_for_each(terms.data(), n));
+  }
+
   std::string to_string() const override { return label_ + "(thin_walled, " + term_->to_string() + ")"; }
 
  private:
@@ -171,6 +181,55 @@ class ThinWalledBsdf final : public Bsdf {
     }
     return s;
   }
+
+  // Thin-walled films in one constant ambient (prepare_for_each): films_for_each's fast path.
+  class Films final : public BsdfPoints {
+   public:
+    Films(const Bsdf* const* points, float ambient, std::unique_ptr<FresnelPoints> terms)
+        : points_(points), ambient_(ambient), terms_(std::move(terms)) {}
+    void sample(const SurfaceInteraction& si, Vec3 wi, float u1, Vec2, const SampledWavelengths& w,
+                std::optional<BsdfSample>* out, SampledWavelengths* out_w) const override {
+      visit(si, wi, w, [&](int k, const Film* film) {
+        out_w[k] = w;
+        out[k] = film ? lobe(wi, *film, u1) : std::nullopt;
+      });
+    }
+    void sample_delta_lobes(const SurfaceInteraction& si, Vec3 wi, Vec2, const SampledWavelengths& w,
+                            DeltaLobes* out) const override {
+      visit(si, wi, w, [&](int k, const Film* film) {
+        DeltaLobes& d = out[k];
+        d.reflection_w = d.transmission_w = w;
+        d.reflection = film ? lobe(wi, *film, DeltaLobes::kReflectionU) : std::nullopt;
+        d.transmission = film ? lobe(wi, *film, DeltaLobes::kTransmissionU) : std::nullopt;
+      });
+    }
+    void eval_pdf(const SurfaceInteraction& si, Vec3 wi, Vec3 wo, SampledWavelengths& w, SampledSpectrum* f,
+                  float* pdf) const override {
+      points_[0]->eval_pdf_for_each(points_, terms_->count(), si, wi, wo, w, f, pdf);
+    }
+
+   private:
+    template <class Visit>
+    void visit(const SurfaceInteraction& si, Vec3 wi, const SampledWavelengths& w, Visit&& visit) const {
+      const int n = terms_->count();
+      const float cos_i = signed_cos(wi);
+      if (!std::isfinite(cos_i)) {
+        for (int k = 0; k < n; ++k) visit(k, nullptr);
+        return;
+      }
+      thread_local std::vector<FresnelRT> rt;  // per thread, reused from vertex to vertex
+      rt.resize(size_t(n));
+      terms_->eval(cos_i, SampledSpectrum(ambient_), SampledSpectrum(0.0f), w, si, rt.data());
+      for (int k = 0; k < n; ++k) {
+        const std::optional<Film> film = film_of(rt[size_t(k)], w);
+        visit(k, film ? &*film : nullptr);
+      }
+    }
+
+    const Bsdf* const* points_;
+    float ambient_;
+    std::unique_ptr<FresnelPoints> terms_;
+  };
 
   std::shared_ptr<const FresnelTerm> term_;
   std::shared_ptr<const IorSpectrum> ambient_;

@@ -95,6 +95,22 @@ class ThinFilmTerm final : public FresnelTerm {
     if (m > 0) flush();
   }
 
+  // Points that are all plain films (constant indices, lossless, no thickness texture) with this
+  // one's indices differ only in their thicknesses: those are read once, here, and each vertex
+  // makes only eval_for_each's batched optics call.
+  std::unique_ptr<FresnelPoints> prepare_for_each(const FresnelTerm* const* terms, int n) const override {
+    std::vector<double> thickness_nm;
+    for (int k = 0; k < n; ++k) {
+      if (typeid(*terms[k]) != typeid(ThinFilmTerm)) return FresnelTerm::prepare_for_each(terms, n);
+      const auto& film = static_cast<const ThinFilmTerm&>(*terms[k]);
+      if (!film.constant_ || !constant_ || film.constant_ext_d_ != constant_ext_d_ ||
+          film.constant_film_d_ != constant_film_d_)
+        return FresnelTerm::prepare_for_each(terms, n);
+      thickness_nm.push_back(film.thickness_nm_d_);
+    }
+    return std::make_unique<Thicknesses>(*this, std::move(thickness_nm));
+  }
+
   std::string to_string() const override {
     std::ostringstream s;
     s << "thin_film(thickness=";
@@ -180,6 +196,31 @@ class ThinFilmTerm final : public FresnelTerm {
                                 from_substrate ? broadcast(0.0) : widen(k_substrate), fresnel_lanes::wavelengths_nm(w),
                                 thickness_nm, count, out);
   }
+
+  // Plain films that differ only in thickness (prepare_for_each): eval_for_each's fast path with
+  // the inputs and thicknesses read once.
+  class Thicknesses final : public FresnelPoints {
+   public:
+    Thicknesses(const ThinFilmTerm& lead, std::vector<double> thickness_nm)
+        : FresnelPoints(int(thickness_nm.size())),
+          shared_{lanes::broadcast(lead.constant_ext_d_), lanes::broadcast(lead.constant_film_d_),
+                  lanes::broadcast(0.0), lead.thickness_nm_d_},
+          thickness_nm_(std::move(thickness_nm)) {}
+    void eval(float cos_theta_i, const SampledSpectrum& n_substrate, const SampledSpectrum& k_substrate,
+              const SampledWavelengths& w, const SurfaceInteraction&, FresnelRT* out) const override {
+      constexpr int kChunk = 32;
+      PolarizedRTLanes rt[kChunk];
+      for (int start = 0; start < count(); start += kChunk) {
+        const int m = std::min(kChunk, count() - start);
+        eval_lanes_thicknesses(cos_theta_i, n_substrate, k_substrate, w, shared_, &thickness_nm_[size_t(start)], m, rt);
+        for (int j = 0; j < m; ++j) out[start + j] = fresnel_lanes::unpolarised(rt[j]);
+      }
+    }
+
+   private:
+    LaneInputs shared_;
+    std::vector<double> thickness_nm_;
+  };
 
   std::shared_ptr<const IorSpectrum> ext_, film_;
   std::shared_ptr<Spectrum> film_k_;

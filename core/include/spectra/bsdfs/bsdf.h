@@ -53,6 +53,8 @@ struct DeltaLobes {
   SampledWavelengths reflection_w, transmission_w;
 };
 
+class BsdfPoints;
+
 class Bsdf {
  public:
   virtual ~Bsdf() = default;
@@ -125,6 +127,13 @@ class Bsdf {
     }
   }
 
+  // The points' BSDFs of one shape, prepared once before a one-pass sweep renders: a
+  // BsdfPoints makes the three batch calls above for points[0..n) (this one among them; the
+  // array must outlive it) with exactly their results. The default forwards to them; a BSDF
+  // whose batch call must otherwise look at every point's object at every vertex (their class,
+  // indices and thicknesses) reads them here once instead.
+  virtual std::unique_ptr<BsdfPoints> prepare_for_each(const Bsdf* const* points, int n) const;
+
   virtual std::string to_string() const = 0;
   bool has_smooth() const { return flags() & kBsdfSmooth; }
   // Absorption coefficient σa(λ) (per unit scene length) of the medium this surface encloses, on
@@ -138,5 +147,43 @@ class Bsdf {
   // colour differences the film makes (flat_film_render_test measures it).
   virtual bool split_delta_lobes() const { return false; }
 };
+
+class BsdfPoints {
+ public:
+  virtual ~BsdfPoints() = default;
+  // Bsdf::sample_for_each, sample_delta_lobes_for_each and eval_pdf_for_each of the prepared points.
+  virtual void sample(const SurfaceInteraction& si, Vec3 wi, float u1, Vec2 u2, const SampledWavelengths& w,
+                      std::optional<BsdfSample>* out, SampledWavelengths* out_w) const = 0;
+  virtual void sample_delta_lobes(const SurfaceInteraction& si, Vec3 wi, Vec2 u2, const SampledWavelengths& w,
+                                  DeltaLobes* out) const = 0;
+  virtual void eval_pdf(const SurfaceInteraction& si, Vec3 wi, Vec3 wo, SampledWavelengths& w, SampledSpectrum* f,
+                        float* pdf) const = 0;
+};
+
+// The default BsdfPoints: the lead's batch calls on the points.
+class ForwardingBsdfPoints final : public BsdfPoints {
+ public:
+  ForwardingBsdfPoints(const Bsdf* const* points, int n) : points_(points), n_(n) {}
+  void sample(const SurfaceInteraction& si, Vec3 wi, float u1, Vec2 u2, const SampledWavelengths& w,
+              std::optional<BsdfSample>* out, SampledWavelengths* out_w) const override {
+    points_[0]->sample_for_each(points_, n_, si, wi, u1, u2, w, out, out_w);
+  }
+  void sample_delta_lobes(const SurfaceInteraction& si, Vec3 wi, Vec2 u2, const SampledWavelengths& w,
+                          DeltaLobes* out) const override {
+    points_[0]->sample_delta_lobes_for_each(points_, n_, si, wi, u2, w, out);
+  }
+  void eval_pdf(const SurfaceInteraction& si, Vec3 wi, Vec3 wo, SampledWavelengths& w, SampledSpectrum* f,
+                float* pdf) const override {
+    points_[0]->eval_pdf_for_each(points_, n_, si, wi, wo, w, f, pdf);
+  }
+
+ private:
+  const Bsdf* const* points_;
+  int n_;
+};
+
+inline std::unique_ptr<BsdfPoints> Bsdf::prepare_for_each(const Bsdf* const* points, int n) const {
+  return std::make_unique<ForwardingBsdfPoints>(points, n);
+}
 
 }  // namespace spectra

@@ -15,6 +15,7 @@
 // `ambient` index is the exterior medium.
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "spectra/optics/ior.h"
 #include "spectra/math/ray.h"
@@ -29,6 +30,8 @@ namespace spectra {
 struct FresnelRT {
   SampledSpectrum R, T;
 };
+
+class FresnelPoints;
 
 class FresnelTerm {
  public:
@@ -57,8 +60,46 @@ class FresnelTerm {
     for (int k = 0; k < n; ++k) out[k] = terms[k]->eval(cos_theta_i, n_substrate, k_substrate, w, si);
   }
 
+  // The terms of one shape's points, prepared once before a one-pass sweep renders: a
+  // FresnelPoints makes eval_for_each's call for terms[0..n) (copied) with exactly its results.
+  // The default forwards to it; a term that would otherwise look at every term's object at
+  // every vertex reads them here once instead.
+  virtual std::unique_ptr<FresnelPoints> prepare_for_each(const FresnelTerm* const* terms, int n) const;
+
   virtual std::string to_string() const = 0;
 };
+
+class FresnelPoints {
+ public:
+  virtual ~FresnelPoints() = default;
+  int count() const { return n_; }
+  // FresnelTerm::eval_for_each of the prepared terms, into out[0..count()).
+  virtual void eval(float cos_theta_i, const SampledSpectrum& n_substrate, const SampledSpectrum& k_substrate,
+                    const SampledWavelengths& w, const SurfaceInteraction& si, FresnelRT* out) const = 0;
+
+ protected:
+  explicit FresnelPoints(int n) : n_(n) {}
+
+ private:
+  int n_;
+};
+
+// The default FresnelPoints: the lead's eval_for_each on the terms.
+class ForwardingFresnelPoints final : public FresnelPoints {
+ public:
+  ForwardingFresnelPoints(const FresnelTerm* const* terms, int n) : FresnelPoints(n), terms_(terms, terms + n) {}
+  void eval(float cos_theta_i, const SampledSpectrum& n_substrate, const SampledSpectrum& k_substrate,
+            const SampledWavelengths& w, const SurfaceInteraction& si, FresnelRT* out) const override {
+    terms_[0]->eval_for_each(terms_.data(), count(), cos_theta_i, n_substrate, k_substrate, w, si, out);
+  }
+
+ private:
+  std::vector<const FresnelTerm*> terms_;
+};
+
+inline std::unique_ptr<FresnelPoints> FresnelTerm::prepare_for_each(const FresnelTerm* const* terms, int n) const {
+  return std::make_unique<ForwardingFresnelPoints>(terms, n);
+}
 
 // The probability of choosing reflection over transmission, shared by every base so that a
 // sample's pdf and the pdf() of the same direction agree. It is a defensive mixture (Hesterberg

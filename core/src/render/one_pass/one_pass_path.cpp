@@ -126,8 +126,7 @@ class OnePassPathIntegrator final : public OnePassIntegrator {
     thread_local std::vector<SampledWavelengths> sample_w;
     samples.resize(size_t(n));
     sample_w.resize(size_t(n));
-    points.bsdf(0, shape).sample_for_each(points.bsdfs(shape), n, si, wi, delta_lobe_u(lobe), u_dir, w,
-                                          samples.data(), sample_w.data());
+    points.bsdf_points(shape).sample(si, wi, delta_lobe_u(lobe), u_dir, w, samples.data(), sample_w.data());
     std::optional<BsdfSample> first;
     SampledWavelengths first_w = w;
     double probability = 0;
@@ -162,7 +161,7 @@ class OnePassPathIntegrator final : public OnePassIntegrator {
     thread_local PathBuffers branch_buffers;
     if (varies) {
       lobes.resize(size_t(n));
-      bsdf.sample_delta_lobes_for_each(points.bsdfs(shape), n, si, wi, u_dir, w, lobes.data());
+      points.bsdf_points(shape).sample_delta_lobes(si, wi, u_dir, w, lobes.data());
     } else {
       lobes.assign(1, bsdf.sample_delta_lobes(si, wi, u_dir, w));
     }
@@ -465,7 +464,6 @@ class OnePassPathIntegrator final : public OnePassIntegrator {
     // integrator does (eval_and_sample evaluates before it samples).
     light_f.varies = true;
     light_f.per_point.assign(size_t(n), SampledSpectrum(0.0f));
-    const Bsdf& reference = points.bsdf(0, shape);
     // Per thread, reused from vertex to vertex; summed in the order of the points.
     thread_local std::vector<float> pdfs;
     pdfs.resize(size_t(n));
@@ -475,7 +473,7 @@ class OnePassPathIntegrator final : public OnePassIntegrator {
       return float(pdf_sum / n);
     };
     if (wo_light) {
-      reference.eval_pdf_for_each(points.bsdfs(shape), n, si, wi, *wo_light, w, light_f.per_point.data(), pdfs.data());
+      points.bsdf_points(shape).eval_pdf(si, wi, *wo_light, w, light_f.per_point.data(), pdfs.data());
       *pdf_light = mean_pdf();
     }
     w = wj;
@@ -491,7 +489,7 @@ class OnePassPathIntegrator final : public OnePassIntegrator {
       return bs;
     }
     weight.per_point.assign(size_t(n), SampledSpectrum(0.0f));
-    reference.eval_pdf_for_each(points.bsdfs(shape), n, si, wi, bs->wo, w, weight.per_point.data(), pdfs.data());
+    points.bsdf_points(shape).eval_pdf(si, wi, bs->wo, w, weight.per_point.data(), pdfs.data());
     const float pdf = mean_pdf();
     if (!(pdf > 0)) return std::nullopt;
     for (SampledSpectrum& v : weight.per_point) v *= 1.0f / pdf;

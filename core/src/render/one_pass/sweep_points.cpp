@@ -30,6 +30,10 @@ SweepPoints::SweepPoints(const RenderScene& scene, std::vector<PointMaterials> p
     bsdf_varies_.push_back(any_differs(points_, i, &PointMaterials::shape_bsdfs));
     shape_emitter_varies_.push_back(any_differs(points_, i, &PointMaterials::shape_emitters));
   }
+  // After the loop above: shape_bsdfs_ no longer moves, so the arrays the preparations keep stay put.
+  for (size_t i = 0; i < shapes; ++i)
+    bsdf_points_.push_back(bsdf_varies_[i] ? shape_bsdfs_[i][0]->prepare_for_each(shape_bsdfs_[i].data(), count())
+                                           : nullptr);
   for (size_t e = 0; e < emitters; ++e) {
     emitter_index_[scene.emitters()[e].get()] = int(e);
     emitter_varies_.push_back(any_differs(points_, e, &PointMaterials::emitters));

@@ -35,12 +35,15 @@ class SweepPoints {
   const Bsdf& bsdf(int point, int shape) const { return *points_[point].shape_bsdfs[shape]; }
   // Every point's BSDF of `shape`, by point (for Bsdf's batch calls, sample_for_each and kin).
   const Bsdf* const* bsdfs(int shape) const { return shape_bsdfs_[shape].data(); }
+  // The same, prepared for the batch calls (Bsdf::prepare_for_each); only for a shape whose BSDF varies.
+  const BsdfPoints& bsdf_points(int shape) const { return *bsdf_points_[shape]; }
   const Emitter& shape_emitter(int point, int shape) const { return *points_[point].shape_emitters[shape]; }
   const Emitter& emitter(int point, int emitter) const { return *points_[point].emitters[emitter]; }
 
  private:
   std::vector<PointMaterials> points_;
   std::vector<std::vector<const Bsdf*>> shape_bsdfs_;  // [shape][point]
+  std::vector<std::unique_ptr<BsdfPoints>> bsdf_points_;  // [shape], null where the BSDF does not vary
   std::unordered_map<const Shape*, int> shape_index_;
   std::unordered_map<const Emitter*, int> emitter_index_;
   std::vector<bool> bsdf_varies_, shape_emitter_varies_, emitter_varies_;
