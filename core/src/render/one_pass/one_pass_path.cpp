@@ -173,13 +173,16 @@ class OnePassPathIntegrator final : public OnePassIntegrator {
       if (varies) weight.per_point.assign(size_t(n), SampledSpectrum(0.0f));
       const BsdfSample* bs = nullptr;
       const SampledWavelengths* bw = nullptr;
+      // The branch's lobe read in place (not through branches_of, whose array on the stack cost
+      // a store-to-load round trip per point in this loop).
+      const unsigned lobe_bit = b == 0 ? kBsdfDeltaReflection : kBsdfDeltaTransmission;
       for (size_t k = 0; k < lobes.size(); ++k) {
-        const DeltaBranch lobe = branches_of(lobes[k])[size_t(b)];
-        if (!lobe.sample || lobe.sample->lobe != lobe.lobe || !(lobe.sample->pdf > 0)) continue;
-        const SampledSpectrum value = lobe.sample->weight * lobe.sample->pdf;
+        const std::optional<BsdfSample>& sample = b == 0 ? lobes[k].reflection : lobes[k].transmission;
+        if (!sample || sample->lobe != lobe_bit || !(sample->pdf > 0)) continue;
+        const SampledSpectrum value = sample->weight * sample->pdf;
         if (varies) weight.per_point[k] = value;
         else weight.common = value;
-        if (!bs) bs = &*lobe.sample, bw = &lobe.w;
+        if (!bs) bs = &*sample, bw = b == 0 ? &lobes[k].reflection_w : &lobes[k].transmission_w;
       }
       if (!bs) continue;
       SampledWavelengths wb = *bw;
