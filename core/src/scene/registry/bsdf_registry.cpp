@@ -2,6 +2,7 @@
 // its own file (core/src/bsdfs); a new one is a declaration and an entry here (plugin_registry.h).
 #include "spectra/bsdfs/conductor.h"
 #include "spectra/bsdfs/dielectric.h"
+#include "spectra/bsdfs/principled.h"
 #include "spectra/bsdfs/roughconductor.h"
 #include "spectra/bsdfs/roughdielectric.h"
 #include "spectra/scene/plugin_registry.h"
@@ -21,6 +22,8 @@ Plugin<BsdfFactory> thinfilm_plugin();
 Plugin<BsdfFactory> multilayer_plugin();
 Plugin<BsdfFactory> layer_plugin();
 Plugin<BsdfFactory> morpho_plugin();
+Plugin<BsdfFactory> principled_plugin();
+Plugin<BsdfFactory> principledthin_plugin();
 
 const PluginRegistry<BsdfFactory>& bsdf_plugins() {
   static const PluginRegistry<BsdfFactory> registry("bsdf", {
@@ -36,7 +39,9 @@ const PluginRegistry<BsdfFactory>& bsdf_plugins() {
       thinfilm_plugin(),
       multilayer_plugin(),
       layer_plugin(),
-      morpho_plugin()});
+      morpho_plugin(),
+      principled_plugin(),
+      principledthin_plugin()});
   return registry;
 }
 
@@ -49,7 +54,9 @@ const PluginRegistry<CoatedBaseFactory>& coated_base_plugins() {
        {"roughdielectric",
         [](const SceneNode& n, std::shared_ptr<const FresnelTerm> t) { return build_roughdielectric_bsdf(n, std::move(t)); }},
        {"roughconductor",
-        [](const SceneNode& n, std::shared_ptr<const FresnelTerm> t) { return build_roughconductor_bsdf(n, std::move(t)); }}});
+        [](const SceneNode& n, std::shared_ptr<const FresnelTerm> t) { return build_roughconductor_bsdf(n, std::move(t)); }},
+       {"principled",
+        [](const SceneNode& n, std::shared_ptr<const FresnelTerm> t) { return build_principled_bsdf(n, std::move(t)); }}});
   return registry;
 }
 
