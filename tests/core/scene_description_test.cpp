@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <map>
 #include <set>
@@ -16,6 +17,7 @@
 
 #include "error_of.h"
 #include "shared_data.h"
+#include "temp_folder.h"
 
 namespace spectra {
 namespace {
@@ -512,9 +514,6 @@ TEST(SceneDescriptionErrors, Parameters) {
   EXPECT_ERROR_HAS(parse_error("<scene version=\"3.0.0\"><string name=\"s\" value=\"a$\"/>"
                                "</scene>"),
                    "'$' not followed by a parameter name");
-  EXPECT_ERROR_HAS(parse_error("<scene version=\"3.0.0\">\n<default name=\"a\" value=\"1\"/>\n"
-                               "<default name=\"a\" value=\"2\"/></scene>"),
-                   "virtual.xml:3: default 'a': declared twice (first at ");
   // A substitution that doubles at each step must stop at the size cap, not exhaust memory.
   std::string chain = "<scene version=\"3.0.0\"><default name=\"a0\" value=\"xxxxxxxx\"/>";
   for (int i = 1; i < 40; ++i)
@@ -699,4 +698,43 @@ TEST(SceneDescriptionThirdParty, LegacyStaircaseNamesAreSnakeCase) {
 }
 
 }  // namespace
+
+// A `<default>` declared again keeps its first value, in the same file or in an included one,
+// whichever comes first in reading order: Mitsuba 3.9.1 does so (its parser adds a default only
+// when no earlier one has the name, checked with mitsuba.load_file on such scenes), with no
+// error. We also say so in a warning, with both places.
+TEST(SceneDescriptionDefaults, DeclaredAgainKeepsTheFirstValueAsMitsuba) {
+  const std::string body = "<scene version=\"3.0.0\">\n<default name=\"spp\" value=\"4\"/>\n"
+                           "<default name=\"spp\" value=\"16\"/>\n<sampler type=\"independent\">"
+                           "<integer name=\"sample_count\" value=\"$spp\"/></sampler></scene>";
+  const SceneDescription d = parse_scene_description(body, "virtual.xml");
+  ASSERT_EQ(d.parameters.size(), 1u);
+  EXPECT_EQ(d.parameters[0], (std::pair<std::string, std::string>("spp", "4")));
+  EXPECT_EQ(d.root->children.at(0)->find("sample_count")->number, 4);
+  ASSERT_EQ(d.warnings.size(), 1u);
+  EXPECT_NE(d.warnings[0].find("virtual.xml:3: default 'spp' declared again (first at virtual.xml:2)"), std::string::npos)
+      << d.warnings[0];
+  // An override replaces the value of the one parameter.
+  const SceneDescription o = parse_scene_description(body, "virtual.xml", {{"spp", "32"}});
+  EXPECT_EQ(o.root->children.at(0)->find("sample_count")->number, 32);
+
+  test::TempFolder dir("defaults_again");
+  const auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream(dir.path() / name) << text;
+  };
+  write("fragment.xml", "<scene version=\"3.0.0\"><default name=\"spp\" value=\"16\"/>"
+                        "<sampler type=\"independent\"><integer name=\"sample_count\" value=\"$spp\"/></sampler></scene>");
+  // The main file's default comes first (the mi_cbox_spectral case) ...
+  write("main_first.xml", "<scene version=\"3.0.0\"><default name=\"spp\" value=\"4\"/>"
+                          "<include filename=\"fragment.xml\"/></scene>");
+  const SceneDescription a = load_scene_description((dir.path() / "main_first.xml").string());
+  EXPECT_EQ(a.root->children.at(0)->find("sample_count")->number, 4);
+  // ... or the included one does.
+  write("include_first.xml", "<scene version=\"3.0.0\"><include filename=\"fragment.xml\"/>"
+                             "<default name=\"spp\" value=\"4\"/></scene>");
+  const SceneDescription b = load_scene_description((dir.path() / "include_first.xml").string());
+  EXPECT_EQ(b.root->children.at(0)->find("sample_count")->number, 16);
+  ASSERT_EQ(b.parameters.size(), 1u);
+  EXPECT_EQ(b.parameters[0].second, "16");
+}
 }  // namespace spectra

@@ -332,10 +332,15 @@ class Loader : public scene::XmlReader {
     if (name.find('$') != std::string::npos)  // no `$` use could name it (parameter_table.h)
       throw SceneError(loc_of(f, x), "default '" + name + "': a parameter name cannot hold '$'");
     const std::string value = required_attr(f, x, "value", "default '" + name + "'");
+    // Declared again, in this file or an included one: the first value stands, as in Mitsuba 3
+    // (its parser adds a default only when no earlier one has the name), so a fragment can
+    // carry defaults of its own that the including scene overrides by declaring them first.
     const auto seen = default_locs_.find(name);
-    if (seen != default_locs_.end())
-      throw SceneError(loc_of(f, x), "default '" + name + "': declared twice (first at " +
-                                         seen->second.to_string() + ")");
+    if (seen != default_locs_.end()) {
+      warnings_.push_back(loc_of(f, x).to_string() + ": default '" + name + "' declared again (first at " +
+                          seen->second.to_string() + "): the first value is kept, as in Mitsuba 3");
+      return;
+    }
     default_locs_[name] = loc_of(f, x);
     const auto o = overrides_.find(name);
     const std::string effective = o != overrides_.end() ? o->second : value;

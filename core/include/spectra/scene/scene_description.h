@@ -124,7 +124,8 @@ struct SceneDescription {
   std::shared_ptr<SceneNode> root;  // category "scene"
   std::string path;                 // the main scene file
   // Every `<default name=... value=...>` after overrides, in declaration order, followed by
-  // overrides that a `$name` uses without a `<default>`.
+  // overrides that a `$name` uses without a `<default>`. A name declared again (here or in an
+  // included file) keeps its first value, as in Mitsuba 3, with a warning.
   std::vector<std::pair<std::string, std::string>> parameters;
   std::vector<std::string> warnings;  // accepted-but-ignored legacy input, each with file:line
   // Absolute, lexically normal paths of the files the loader read besides the main scene file:
