@@ -2,6 +2,7 @@
 // SceneError that names the file:line, the parameter and the reason.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 #include <utility>
 #include <vector>
@@ -190,6 +191,61 @@ TEST(SceneBuilder, SpectrumListsRejectNonNumbers) {
   const std::string ok = R"(<spectrum type="regular" name="reflectance"><float name="wavelength_min" value="400"/>
       <float name="wavelength_max" value="700"/><string name="values" value="0.2, 0.5 ,0.4"/></spectrum>)";
   EXPECT_EQ(build_error(wrap("<shape type=\"sphere\"><bsdf type=\"diffuse\">" + ok + "</bsdf></shape>")), "(no error)");
+}
+
+// The horizontal field of view of a perspective sensor, read from the ray through the middle of
+// the image's right edge (camera space looks down +z, identity to_world).
+double horizontal_fov_degrees(const std::string& sensor_params, int width, int height) {
+  const std::string xml = "<scene version=\"3.0.0\"><sensor type=\"perspective\">" + sensor_params +
+                          "<film type=\"hdrfilm\"><integer name=\"width\" value=\"" + std::to_string(width) +
+                          "\"/><integer name=\"height\" value=\"" + std::to_string(height) + "\"/></film></sensor></scene>";
+  const auto scene = build_scene(parse_scene_description(xml, "fov.xml"));
+  const Ray r = scene->camera->generate_ray(Vec2(float(width), 0.5f * height));
+  return 2 * std::atan(std::fabs(r.d.x) / r.d.z) * 180 / 3.14159265358979323846;
+}
+
+// Mitsuba 3's rule (src/render/sensor.cpp, parse_fov): without fov, a focal length (default
+// 50 mm) on the 36 × 24 mm frame, whose half-diagonal 21.633 mm is spread over the film's aspect
+// a = width/height: fov_x = 2 atan(tan(fov_diag / 2) · a / √(1 + a²)), tan(fov_diag / 2) =
+// 21.633 / f. Mitsuba 3.9.1 reports x_fov 38.1848° for 4:3 and 29.1055° for 3:4 at 50 mm, and
+// 52.6225° for 4:3 at 35 mm.
+double mitsuba_fov_x(double focal_mm, double aspect) {
+  const double tan_half_diag = std::hypot(36.0, 24.0) / (2 * focal_mm);
+  return 2 * std::atan(tan_half_diag * aspect / std::sqrt(1 + aspect * aspect)) * 180 / 3.14159265358979323846;
+}
+
+TEST(PerspectiveSensor, DefaultFieldOfViewIsMitsubas50mmLensOnTheFilmsAspect) {
+  for (const auto& [w, h] : {std::pair{256, 192}, std::pair{192, 256}, std::pair{64, 64}, std::pair{300, 100}}) {
+    const double expected = mitsuba_fov_x(50, double(w) / h);
+    EXPECT_NEAR(horizontal_fov_degrees("", w, h), expected, 1e-3) << w << "x" << h;
+    EXPECT_NEAR(horizontal_fov_degrees("<string name=\"focal_length\" value=\"50mm\"/>", w, h), expected, 1e-3);
+  }
+  EXPECT_NEAR(mitsuba_fov_x(50, 4.0 / 3), 38.1848, 1e-4);  // Mitsuba 3.9.1's x_fov
+  EXPECT_NEAR(mitsuba_fov_x(50, 3.0 / 4), 29.1055, 1e-4);
+  EXPECT_NEAR(horizontal_fov_degrees("<string name=\"focal_length\" value=\"35mm\"/>", 64, 48), 52.6225, 1e-3);
+  EXPECT_NEAR(horizontal_fov_degrees("<string name=\"focal_length\" value=\" 35 mm\"/>", 64, 48), 52.6225, 1e-3);
+  EXPECT_NEAR(horizontal_fov_degrees("<string name=\"focal_length\" value=\"35\"/>", 64, 48), 52.6225, 1e-3);
+  // An explicit fov still wins, along its axis.
+  EXPECT_NEAR(horizontal_fov_degrees("<float name=\"fov\" value=\"40\"/>", 64, 48), 40, 1e-3);
+}
+
+TEST(PerspectiveSensor, FocalLengthErrorsAsMitsuba) {
+  const auto sensor = [](const std::string& params) {
+    return build_error("<scene version=\"3.0.0\">\n<sensor type=\"perspective\">\n" + params +
+                       "<film type=\"hdrfilm\"><integer name=\"width\" value=\"8\"/><integer name=\"height\" value=\"8\"/></film>"
+                       "</sensor></scene>");
+  };
+  const std::string both = sensor("<float name=\"fov\" value=\"40\"/><string name=\"focal_length\" value=\"35mm\"/>");
+  EXPECT_NE(both.find("bad.xml:3"), std::string::npos) << both;
+  EXPECT_NE(both.find("focal_length"), std::string::npos) << both;
+  for (const char* bad : {"35cm", "abc", "-20mm", "0mm"}) {
+    const std::string e = sensor(std::string("<string name=\"focal_length\" value=\"") + bad + "\"/>");
+    EXPECT_NE(e.find("focal_length"), std::string::npos) << e;
+    EXPECT_NE(e.find("<x>mm"), std::string::npos) << e;
+  }
+  const std::string axis = sensor("<string name=\"fov_axis\" value=\"y\"/>");
+  EXPECT_NE(axis.find("fov_axis"), std::string::npos) << axis;
+  EXPECT_NE(axis.find("bad.xml:3"), std::string::npos) << axis;
 }
 
 }  // namespace

@@ -4,8 +4,9 @@
 //
 // | parameter | type      | default | meaning                                                  |
 // |-----------|-----------|---------|----------------------------------------------------------|
-// | fov       | float     | —       | field of view in degrees along `fov_axis`                 |
-// | fov_axis  | string    | x       | x, y, diagonal, smaller or larger                        |
+// | fov       | float     | —       | field of view in degrees along `fov_axis`; not with focal_length |
+// | fov_axis  | string    | x       | x, y, diagonal, smaller or larger (only with fov)         |
+// | focal_length | string | 50mm    | "<x>mm" on the 36 × 24 mm frame when fov is not given: its half-diagonal spread over the film's aspect, as Mitsuba 3 (38.18° horizontal at 4:3) |
 // | near_clip | float     | 0.01    | distance (scene units) before which nothing is seen       |
 // | far_clip  | float     | 10000   | distance beyond which nothing is seen                     |
 // | focus_distance | float | far_clip | accepted for Mitsuba compatibility; a pinhole ignores it |
