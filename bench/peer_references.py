@@ -38,6 +38,7 @@ SCENES = [
     ("rough_envmap", 4096),
     ("glass_checker", 4096),
     ("roughplastic_envmap", 4096),
+    ("principled_envmap", 4096),
 ]
 
 

@@ -163,5 +163,24 @@ TEST(PeerImage, RoughPlasticControlFails) {
             kRoughPlastic.floor_multiple);
 }
 
+// Three spheres of Mitsuba's Disney BSDFs under sky.exr: an opaque principled with its metallic
+// blend, tinted specular, sheen and clearcoat; a principled glass (spec_trans 0.9, eta 1.45);
+// and a principledthin sheet with diffuse and specular transmission. Checks the lobes, their
+// Fresnel blends and their sampling weights against Mitsuba's, including the clearcoat's form
+// (principled.h) and the sheet's straight-through transmission.
+const PeerCheck kPrincipled{"principled_envmap", 256, 0.01, 2.0};
+TEST(PeerImage, PrincipledUnderEnvmap) { compare_with_peer(kPrincipled); }
+
+// Controls: diff_trans 0.4 for 0.8 on the sheet (Mitsuba halves diff_trans, whose range is
+// [0, 2]: a weight read as it is would be off by this factor) and metallic 0.6 for 0.4 must fail.
+// The clearcoat's share of this image is too small for the bound to see its form;
+// principled_bsdf_test compares it with Mitsuba's values directly.
+TEST(PeerImage, PrincipledControlsFail) {
+  EXPECT_GT(compare_with_peer(kPrincipled, {"name=\"diff_trans\" value=\"0.8\"", "name=\"diff_trans\" value=\"0.4\""}),
+            kPrincipled.floor_multiple);
+  EXPECT_GT(compare_with_peer(kPrincipled, {"name=\"metallic\" value=\"0.4\"", "name=\"metallic\" value=\"0.6\""}),
+            kPrincipled.floor_multiple);
+}
+
 }  // namespace
 }  // namespace spectra

@@ -32,9 +32,11 @@
 // principled (spec_trans = 0), where its sampler fails; ours is 0 there, as its sampler.
 //
 // Spectral: base_color is a reflectance spectrum (an rgb is upsampled, Jakob & Hanika 2019, as
-// for `diffuse`); the weights are scalars (a texture's eval_float). c_tint uses the luminance of
-// base_color at the hit (Texture::eval_float), where Mitsuba's spectral variants estimate it from
-// the path's four wavelengths; the two agree in expectation up to that estimate's noise.
+// for `diffuse`); the weights are scalars (a texture's eval_float). c_tint divides by the
+// luminance Y of base_color at the hit (Texture::eval_float), as Mitsuba's RGB variants do. Its
+// spectral variants divide by mean_k ȳ(λk) base(λk) over the path's wavelengths, without their
+// pdf (mitsuba.luminance in 3.9.1 gives 0.24 for a white spectrum at 400, 500, 600, 700 nm), so
+// their spec_tint and sheen_tint are a few times stronger and vary per path; we do not copy that.
 //
 // A `thinfilm` may lie on it (thinfilm.h): the film between the coating's ambient and the
 // substrate η·n_ambient replaces F(wi·h) by its R(λ) and 1 − F by its T(λ) in the two main
