@@ -5,8 +5,9 @@
 // Schlick reflectance of its base colour; the rough diffuse-only surface at normal incidence is
 // Burley's 2012 diffuse in its product form; a smooth spec_trans = 1 surface is the dielectric's
 // Fresnel split; a diff_trans = 2 sheet is a Lambertian transmitter); energy bounds; a coating
-// of zero thickness and a quarter-wave film on principled; and the builder's errors.
-// Mitsuba's own values and images are compared in peer_image_test.
+// of zero thickness and a quarter-wave film on principled; Mitsuba 3.9.1's own eval and pdf at
+// 60 direction pairs (principled_mitsuba_values.h, bench/principled_peer_values.py); and the
+// builder's errors. Mitsuba's images are compared in peer_image_test.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -19,6 +20,7 @@
 
 #include "bsdf_test_helpers.h"
 #include "chi2.h"
+#include "principled_mitsuba_values.h"
 #include "render_helpers.h"
 #include "spectra/bsdfs/principled.h"
 #include "spectra/bsdfs/principledthin.h"
@@ -45,6 +47,50 @@ std::string f(const char* name, double value) {
   char b[128];
   std::snprintf(b, sizeof b, "<float name=\"%s\" value=\"%g\"/>", name, value);
   return b;
+}
+
+// ------------------------------------------------------------------------------ Mitsuba's values
+
+TEST(PrincipledPeer, EvalAndPdfMatchMitsubas) {
+  // Mitsuba's eval and pdf at fixed directions for five configurations: the default, a metal
+  // with anisotropy, sheen and flatness, a clearcoat (Mitsuba's form, principled.h), a glass from
+  // both sides and a thin sheet. Differences are float round-off (Mitsuba's Fresnel and GGX code
+  // are its own).
+  int checked = 0, nonzero = 0;
+  for (const test::MitsubaPrincipledValue& v : test::kMitsubaPrincipledValues) {
+    const SceneNode& node = test::bsdf_node(v.bsdf_xml);
+    const auto b = node.type == "principled" ? build_principled_bsdf(node) : build_principledthin_bsdf(node);
+    SampledWavelengths w = SampledWavelengths::sample(0.5f);
+    const Vec3 wi(v.wi[0], v.wi[1], v.wi[2]), wo(v.wo[0], v.wo[1], v.wo[2]);
+    const double e = b->eval(kSi, wi, wo, w)[0], p = b->pdf(kSi, wi, wo, w);
+    EXPECT_NEAR(e, v.f, 1e-6 + 2e-5 * v.f) << v.bsdf_xml << " wi (" << wi.x << ", " << wi.y << ", " << wi.z << ")";
+    EXPECT_NEAR(p, v.pdf, 1e-6 + 2e-5 * v.pdf) << v.bsdf_xml << " wo (" << wo.x << ", " << wo.y << ", " << wo.z << ")";
+    ++checked;
+    nonzero += v.f > 0;
+  }
+  EXPECT_EQ(checked, 60);
+  EXPECT_GT(nonzero, 40);
+}
+
+TEST(PrincipledPeer, ControlHalfTheClearcoatDoesNotMatch) {
+  // The clearcoat configuration with clearcoat 0.5 for 1.0 must miss Mitsuba's values where the
+  // coat reflects.
+  int rows = 0, missed = 0;
+  for (const test::MitsubaPrincipledValue& v : test::kMitsubaPrincipledValues) {
+    std::string xml = v.bsdf_xml;
+    const std::string coat = "name=\"clearcoat\" value=\"1.0\"";
+    const size_t at = xml.find(coat);
+    if (at == std::string::npos) continue;
+    xml.replace(at, coat.size(), "name=\"clearcoat\" value=\"0.5\"");
+    const auto b = build_principled_bsdf(test::bsdf_node(xml));
+    SampledWavelengths w = SampledWavelengths::sample(0.5f);
+    const double e = b->eval(kSi, Vec3(v.wi[0], v.wi[1], v.wi[2]), Vec3(v.wo[0], v.wo[1], v.wo[2]), w)[0];
+    ++rows;
+    missed += std::fabs(e - v.f) > 1e-6 + 2e-5 * v.f;
+  }
+  std::printf("clearcoat control: %d of %d rows miss Mitsuba's values\n", missed, rows);
+  EXPECT_EQ(rows, 12);
+  EXPECT_GE(missed, 10);
 }
 
 // ---------------------------------------------------------------------------------- chi-square
