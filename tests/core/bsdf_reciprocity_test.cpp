@@ -7,7 +7,8 @@
 //                  absolute index on the side of wi and n_o that of wo)
 // on random direction pairs over the whole sphere, for each plugin that has a non-delta lobe
 // (diffuse, twosided, roughconductor, roughdielectric and roughplastic with GGX and Beckmann,
-// the rough conductor and dielectric also under a thinfilm or multilayer, morpho), and check that
+// the rough conductor and dielectric also under a thinfilm or multilayer, morpho, principled
+// opaque and as glass, principledthin), and check that
 // the delta ones
 // (conductor, dielectric, thinfilm) evaluate to 0 everywhere. A control shows that the refraction
 // relation is not plain symmetry.
@@ -24,6 +25,8 @@
 #include "spectra/bsdfs/dielectric.h"
 #include "spectra/bsdfs/morpho.h"
 #include "spectra/bsdfs/multilayer.h"
+#include "spectra/bsdfs/principled.h"
+#include "spectra/bsdfs/principledthin.h"
 #include "spectra/bsdfs/roughconductor.h"
 #include "spectra/bsdfs/roughdielectric.h"
 #include "spectra/bsdfs/roughplastic.h"
@@ -140,6 +143,40 @@ TEST(Reciprocity, RoughPlastic) {
     const Counts c = check_reciprocity(*b, {});
     EXPECT_GT(c.reflection, 1000) << xml;
     EXPECT_EQ(c.transmission, 0);
+  }
+}
+
+TEST(Reciprocity, Principled) {
+  // Every lobe of Mitsuba's Disney BSDF is symmetric (principled.h); its glass lobe is Walter's
+  // transmission times the symmetric factor √base_color · bsdf, so the index-squared relation
+  // holds with its relative eta. The thin sheet has the same medium on both sides; its diffuse
+  // lobes are reciprocal, its straight-through specular transmission is not (principledthin.h:
+  // Mitsuba's visibility test of that lobe differs between the two directions of a pair), so the
+  // sheet here has spec_trans 0.
+  struct Case {
+    const char* xml;
+    Sides sides;
+    bool transmits;
+  };
+  const Case cases[] = {
+      {R"(<bsdf type="principled"><rgb name="base_color" value="0.8, 0.3, 0.1"/><float name="metallic" value="0.3"/>
+          <float name="roughness" value="0.45"/><float name="anisotropic" value="0.5"/><float name="sheen" value="0.6"/>
+          <float name="clearcoat" value="0.8"/><float name="spec_tint" value="0.4"/><float name="flatness" value="0.3"/></bsdf>)",
+       {}, false},
+      {R"(<bsdf type="principled"><rgb name="base_color" value="0.6, 0.9, 0.8"/><float name="spec_trans" value="0.8"/>
+          <float name="roughness" value="0.4"/><float name="eta" value="1.45"/></bsdf>)",
+       {1.0, 1.45}, true},
+      {R"(<bsdf type="principledthin"><float name="diff_trans" value="0.9"/><float name="flatness" value="0.4"/>
+          <float name="roughness" value="0.4"/><float name="eta" value="1.33"/><float name="sheen" value="0.3"/></bsdf>)",
+       {}, true},
+  };
+  for (const Case& k : cases) {
+    const SceneNode& node = bsdf_node(k.xml);
+    const std::unique_ptr<Bsdf> b = node.type == "principled" ? build_principled_bsdf(node) : build_principledthin_bsdf(node);
+    const Counts c = check_reciprocity(*b, k.sides);
+    EXPECT_GT(c.reflection, 1000) << k.xml;
+    if (k.transmits) EXPECT_GT(c.transmission, 500) << k.xml;
+    else EXPECT_EQ(c.transmission, 0) << k.xml;
   }
 }
 

@@ -23,7 +23,7 @@ std::unique_ptr<Bsdf> make_thin_walled_bsdf(std::shared_ptr<const FresnelTerm> t
 
 // The base of a coating node: `bases` are the node's nested bsdfs that are not layers. Exactly
 // one of thin_walled=true and a single base must be given; the base must be `dielectric` or
-// `conductor` (or `roughdielectric` / `roughconductor`) and is built with `term` replacing its
+// `conductor` (or `roughdielectric` / `roughconductor` / `principled`) and is built with `term` replacing its
 // Fresnel term. SceneError naming the file:line and the parameter otherwise.
 std::unique_ptr<Bsdf> build_coated_base(const SceneNode& node,
                                         const std::vector<std::shared_ptr<SceneNode>>& bases,

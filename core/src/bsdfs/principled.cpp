@@ -142,19 +142,9 @@ class PrincipledBsdf final : public OnePassBsdf {
 
   std::string to_string() const override {
     std::ostringstream s;
-    s << "principled(base_color=" << p_.common.base_color->to_string() << ", roughness=" << p_.common.roughness->to_string()
-      << ", eta=" << p_.eta << (p_.eta_given ? "" : " (from specular)");
-    const auto weight = [&](const char* name, const PrincipledWeight& w) {
-      if (w.active) s << ", " << name << "=" << w.texture->to_string();
-    };
-    weight("metallic", p_.metallic);
-    weight("anisotropic", p_.common.anisotropic);
-    weight("spec_trans", p_.common.spec_trans);
-    weight("spec_tint", p_.common.spec_tint);
-    weight("sheen", p_.common.sheen);
-    weight("sheen_tint", p_.common.sheen_tint);
-    weight("flatness", p_.common.flatness);
-    weight("clearcoat", p_.clearcoat);
+    s << "principled(" << describe_principled_common(p_.common) << ", eta=" << p_.eta
+      << (p_.eta_given ? "" : " (from specular)") << describe_weight("metallic", p_.metallic)
+      << describe_weight("clearcoat", p_.clearcoat);
     if (p_.clearcoat.active) s << ", clearcoat_gloss=" << p_.clearcoat_gloss->to_string();
     if (coating_) s << ", coating=" << coating_->to_string();
     s << ")";
@@ -256,10 +246,8 @@ class PrincipledBsdf final : public OnePassBsdf {
     return F;
   }
 
-  // The base colour over its luminance (white where it is black).
   SampledSpectrum tint(const SurfaceInteraction& si, const SampledSpectrum& base) const {
-    const float lum = p_.common.base_color->eval_float(si);
-    return lum > 0 ? base * (1.0f / lum) : SampledSpectrum(1.0f);
+    return principled::tint_colour(base, p_.common.base_color->eval_float(si));
   }
 
   SampledSpectrum eval_with(const SurfaceInteraction& si, Vec3 wi, Vec3 wo, const Weights& k,
@@ -302,9 +290,8 @@ class PrincipledBsdf final : public OnePassBsdf {
       if (sheen > 0 && 1.0f - k.metallic > 0) {
         const float scale = sheen * (1.0f - k.metallic) * principled::schlick_weight(std::fabs(cos_d)) * std::fabs(cos_o);
         const float sheen_tint = p_.common.sheen_tint.at(si);
-        const SampledSpectrum c_sheen = sheen_tint > 0
-                                            ? SampledSpectrum(1.0f - sheen_tint) + tint(si, base) * sheen_tint
-                                            : SampledSpectrum(1.0f);
+        const SampledSpectrum c_sheen =
+            sheen_tint > 0 ? principled::sheen_colour(sheen_tint, tint(si, base)) : SampledSpectrum(1.0f);
         value += c_sheen * scale;
       }
     }
@@ -389,22 +376,21 @@ Plugin<BsdfFactory> principled_plugin() {
           [](const SceneNode& node, BuildContext&) -> std::shared_ptr<const Bsdf> { return build_principled_bsdf(node); },
           "Disney's principled BSDF as Mitsuba 3 has it (Blender's Principled BSDF): diffuse, sheen, metallic, "
           "clearcoat and rough glass lobes.",
-          {{"base_color", "spectrum, rgb, texture", "0.5", "reflectance, in [0, 1]"},
-           {"roughness", "float, texture", "0.5", "in [0, 1]; GGX α = roughness² (at least 0.001)"},
-           {"anisotropic", "float, texture", "0", "in [0, 1]; αx/αy = 1/(1 − 0.9 anisotropic)"},
-           {"metallic", "float, texture", "0", "in [0, 1]; blend towards a Schlick metal of base_color"},
-           {"specular", "float", "0.5", "in [0, 12.5); η = 2/(1 − √(0.08 specular)) − 1; not with eta"},
-           {"eta", "float", "1.5 (from specular)", "relative index interior/exterior, in (0, 10]; not with specular"},
-           {"spec_tint", "float, texture", "0", "in [0, 1]; tints the dielectric reflection towards base_color"},
-           {"spec_trans", "float, texture", "0", "in [0, 1]; blends in the rough glass lobe"},
-           {"sheen", "float, texture", "0", "in [0, 1]; grazing sheen"},
-           {"sheen_tint", "float, texture", "0", "in [0, 1]; tints the sheen towards base_color"},
-           {"flatness", "float, texture", "0", "in [0, 1]; diffuse → fake subsurface (Hanrahan–Krueger-like)"},
-           {"clearcoat", "float, texture", "0", "in [0, 1]; the GTR1 coat lobe"},
-           {"clearcoat_gloss", "float, texture", "0", "in [0, 1]; coat α from 0.1 to 0.001"},
-           {"main_specular_sampling_rate", "float", "1", "≥ 0; weight of the specular lobes in sampling"},
-           {"clearcoat_sampling_rate", "float", "1", "≥ 0; weight of the clearcoat in sampling"},
-           {"diffuse_reflectance_sampling_rate", "float", "1", "≥ 0; weight of the diffuse lobe in sampling"}}};
+          [] {
+            std::vector<ParameterDoc> p = principled_common_docs();
+            const std::vector<ParameterDoc> own = {
+                {"metallic", "float, texture", "0", "in [0, 1]; blend towards a Schlick metal of base_color"},
+                {"specular", "float", "0.5", "in [0, 12.5); η = 2/(1 − √(0.08 specular)) − 1; not with eta"},
+                {"eta", "float", "1.5 (from specular)", "relative index interior/exterior, in (0, 10]; not with specular"},
+                {"spec_trans", "float, texture", "0", "in [0, 1]; blends in the rough glass lobe"},
+                {"clearcoat", "float, texture", "0", "in [0, 1]; the GTR1 coat lobe"},
+                {"clearcoat_gloss", "float, texture", "0", "in [0, 1]; coat α from 0.1 to 0.001"},
+                {"main_specular_sampling_rate", "float", "1", "≥ 0; weight of the specular lobes in sampling"},
+                {"clearcoat_sampling_rate", "float", "1", "≥ 0; weight of the clearcoat in sampling"},
+                {"diffuse_reflectance_sampling_rate", "float", "1", "≥ 0; weight of the diffuse lobe in sampling"}};
+            p.insert(p.end(), own.begin(), own.end());
+            return p;
+          }()};
 }
 
 }  // namespace spectra

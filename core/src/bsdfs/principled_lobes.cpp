@@ -28,6 +28,14 @@ float schlick_r0(float eta) {
   return r * r;
 }
 
+SampledSpectrum tint_colour(const SampledSpectrum& base_color, float luminance) {
+  return luminance > 0 ? base_color * (1.0f / luminance) : SampledSpectrum(1.0f);
+}
+
+SampledSpectrum sheen_colour(float sheen_tint, const SampledSpectrum& c_tint) {
+  return SampledSpectrum(1.0f - sheen_tint) + c_tint * sheen_tint;
+}
+
 std::pair<float, float> ggx_alphas(float roughness, float anisotropic) {
   const float a = roughness * roughness;
   const float aspect = std::sqrt(std::max(0.0f, 1.0f - 0.9f * anisotropic));

@@ -25,6 +25,12 @@ inline SampledSpectrum schlick_fresnel(const SampledSpectrum& r0, float weight) 
 // Reflectance at normal incidence of a relative index eta, ((η − 1)/(η + 1))².
 float schlick_r0(float eta);
 
+// The base colour over its luminance Y (white where Y is 0): the hue that spec_tint and
+// sheen_tint blend in (Burley 2012 §B.1, C_tint).
+SampledSpectrum tint_colour(const SampledSpectrum& base_color, float luminance);
+// The sheen's colour lerp(1, c_tint, sheen_tint).
+SampledSpectrum sheen_colour(float sheen_tint, const SampledSpectrum& c_tint);
+
 // GGX roughnesses (αx, αy) from Disney's roughness and anisotropic (Burley 2012, §B.2:
 // α = roughness², aspect = √(1 − 0.9 anisotropic), αx = α/aspect, αy = α·aspect), each at least
 // 0.001 as Mitsuba.

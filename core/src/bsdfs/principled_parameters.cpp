@@ -33,4 +33,25 @@ PrincipledCommon read_principled_common(const SceneNode& node) {
   return c;
 }
 
+std::vector<ParameterDoc> principled_common_docs() {
+  return {{"base_color", "spectrum, rgb, texture", "0.5", "reflectance, in [0, 1]"},
+          {"roughness", "float, texture", "0.5", "in [0, 1]; GGX α = roughness² (at least 0.001)"},
+          {"anisotropic", "float, texture", "0", "in [0, 1]; αx/αy = 1/(1 − 0.9 anisotropic)"},
+          {"spec_tint", "float, texture", "0", "in [0, 1]; tints the dielectric reflection towards base_color"},
+          {"sheen", "float, texture", "0", "in [0, 1]; grazing sheen"},
+          {"sheen_tint", "float, texture", "0", "in [0, 1]; tints the sheen towards base_color"},
+          {"flatness", "float, texture", "0", "in [0, 1]; diffuse → fake subsurface (Hanrahan–Krueger-like)"}};
+}
+
+std::string describe_weight(const char* name, const PrincipledWeight& w) {
+  return w.active ? std::string(", ") + name + "=" + w.texture->to_string() : std::string();
+}
+
+std::string describe_principled_common(const PrincipledCommon& c) {
+  return "base_color=" + c.base_color->to_string() + ", roughness=" + c.roughness->to_string() +
+         describe_weight("anisotropic", c.anisotropic) + describe_weight("spec_trans", c.spec_trans) +
+         describe_weight("spec_tint", c.spec_tint) + describe_weight("sheen", c.sheen) +
+         describe_weight("sheen_tint", c.sheen_tint) + describe_weight("flatness", c.flatness);
+}
+
 }  // namespace spectra

@@ -5,7 +5,9 @@
 // SceneError at its file:line; base_color is a reflectance (an rgb is upsampled as for `diffuse`).
 #include <memory>
 #include <string>
+#include <vector>
 
+#include "spectra/scene/plugin_registry.h"
 #include "spectra/scene/scene_description.h"
 #include "spectra/textures/texture.h"
 
@@ -27,6 +29,12 @@ struct PrincipledCommon {
 };
 
 PrincipledCommon read_principled_common(const SceneNode& node);
+// The rows of the parameter table for what both plugins read.
+std::vector<ParameterDoc> principled_common_docs();
+// "base_color=..., roughness=...", then ", name=..." for each weight in use, for to_string().
+std::string describe_principled_common(const PrincipledCommon& c);
+// ", name=texture" when the weight is in use, else nothing.
+std::string describe_weight(const char* name, const PrincipledWeight& w);
 // A weight parameter in [min_allowed, max_allowed] (default 0).
 PrincipledWeight read_principled_weight(const SceneNode& node, const std::string& name,
                                         float max_allowed = 1.0f);

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 #include "bsdfs/one_pass_bsdf.h"
 #include "bsdfs/principled_lobes.h"
@@ -103,21 +102,8 @@ class PrincipledThinBsdf final : public OnePassBsdf {
   }
 
   std::string to_string() const override {
-    std::ostringstream s;
-    s << "principledthin(base_color=" << p_.common.base_color->to_string()
-      << ", roughness=" << p_.common.roughness->to_string() << ", eta=" << p_.eta->to_string();
-    const auto weight = [&](const char* name, const PrincipledWeight& w) {
-      if (w.active) s << ", " << name << "=" << w.texture->to_string();
-    };
-    weight("anisotropic", p_.common.anisotropic);
-    weight("spec_trans", p_.common.spec_trans);
-    weight("diff_trans", p_.diff_trans);
-    weight("spec_tint", p_.common.spec_tint);
-    weight("sheen", p_.common.sheen);
-    weight("sheen_tint", p_.common.sheen_tint);
-    weight("flatness", p_.common.flatness);
-    s << ")";
-    return s.str();
+    return "principledthin(" + describe_principled_common(p_.common) + ", eta=" + p_.eta->to_string() +
+           describe_weight("diff_trans", p_.diff_trans) + ")";
   }
 
  private:
@@ -196,8 +182,7 @@ class PrincipledThinBsdf final : public OnePassBsdf {
         const float spec_tint = p_.common.spec_tint.at(si);
         SampledSpectrum F_thin(F * (1.0f - spec_tint));
         if (spec_tint > 0) {
-          const float lum = p_.common.base_color->eval_float(si);
-          const SampledSpectrum c_tint = lum > 0 ? base * (1.0f / lum) : SampledSpectrum(1.0f);
+          const SampledSpectrum c_tint = principled::tint_colour(base, p_.common.base_color->eval_float(si));
           const float w_s = principled::schlick_fresnel_weight(wi_h, k.eta);
           F_thin += principled::schlick_fresnel(c_tint * principled::schlick_r0(k.eta), w_s) * spec_tint;
         }
@@ -216,12 +201,9 @@ class PrincipledThinBsdf final : public OnePassBsdf {
       const float sheen = p_.common.sheen.at(si);
       if (sheen > 0) {
         const float sheen_tint = p_.common.sheen_tint.at(si);
-        SampledSpectrum c_sheen(1.0f);
-        if (sheen_tint > 0) {
-          const float lum = p_.common.base_color->eval_float(si);
-          const SampledSpectrum c_tint = lum > 0 ? base * (1.0f / lum) : SampledSpectrum(1.0f);
-          c_sheen = SampledSpectrum(1.0f - sheen_tint) + c_tint * sheen_tint;
-        }
+        const SampledSpectrum c_sheen =
+            sheen_tint > 0 ? principled::sheen_colour(sheen_tint, principled::tint_colour(base, p_.common.base_color->eval_float(si)))
+                           : SampledSpectrum(1.0f);
         value += c_sheen * (sheen * scale * principled::schlick_weight(std::fabs(cos_d)) * cos_o);
       }
     }
@@ -272,20 +254,19 @@ Plugin<BsdfFactory> principledthin_plugin() {
           [](const SceneNode& node, BuildContext&) -> std::shared_ptr<const Bsdf> { return build_principledthin_bsdf(node); },
           "Disney's thin-surface BSDF as Mitsuba 3 has it: a two-sided sheet with diffuse, sheen, rough specular "
           "reflection and straight-through transmission.",
-          {{"base_color", "spectrum, rgb, texture", "0.5", "reflectance, in [0, 1]"},
-           {"roughness", "float, texture", "0.5", "in [0, 1]; GGX α = roughness²"},
-           {"anisotropic", "float, texture", "0", "in [0, 1]"},
-           {"spec_trans", "float, texture", "0", "in [0, 1]; diffuse (0) to specular (1) sheet"},
-           {"diff_trans", "float, texture", "0", "in [0, 2]; diffuse reflection (0) to diffuse transmission (2)"},
-           {"eta", "float, texture", "1.5", "index of the sheet, in (0, 10]"},
-           {"spec_tint", "float, texture", "0", "in [0, 1]"},
-           {"sheen", "float, texture", "0", "in [0, 1]"},
-           {"sheen_tint", "float, texture", "0", "in [0, 1]"},
-           {"flatness", "float, texture", "0", "in [0, 1]"},
-           {"specular_reflectance_sampling_rate", "float", "1", "≥ 0"},
-           {"specular_transmittance_sampling_rate", "float", "1", "≥ 0"},
-           {"diffuse_reflectance_sampling_rate", "float", "1", "≥ 0"},
-           {"diffuse_transmittance_sampling_rate", "float", "1", "≥ 0"}}};
+          [] {
+            std::vector<ParameterDoc> p = principled_common_docs();
+            const std::vector<ParameterDoc> own = {
+                {"spec_trans", "float, texture", "0", "in [0, 1]; diffuse (0) to specular (1) sheet"},
+                {"diff_trans", "float, texture", "0", "in [0, 2]; diffuse reflection (0) to diffuse transmission (2)"},
+                {"eta", "float, texture", "1.5", "index of the sheet, in (0, 10]"},
+                {"specular_reflectance_sampling_rate", "float", "1", "≥ 0"},
+                {"specular_transmittance_sampling_rate", "float", "1", "≥ 0"},
+                {"diffuse_reflectance_sampling_rate", "float", "1", "≥ 0"},
+                {"diffuse_transmittance_sampling_rate", "float", "1", "≥ 0"}};
+            p.insert(p.end(), own.begin(), own.end());
+            return p;
+          }()};
 }
 
 }  // namespace spectra

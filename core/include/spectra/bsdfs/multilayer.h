@@ -24,7 +24,7 @@
 // | repeat      | integer       | 1       | how many times the layer list is stacked, ≥ 1            |
 // | thin_walled | boolean       | false   | free-standing stack with ext_ior on both sides (no base) |
 // | (children)  | bsdf "layer"  | -       | at least one; at most 256 after `repeat`                 |
-// | (child)     | bsdf          | none    | the base: dielectric, conductor, roughdielectric or roughconductor |
+// | (child)     | bsdf          | none    | the base: dielectric, conductor, roughdielectric, roughconductor or principled |
 //
 // layer:
 // | parameter | type          | default  | meaning                                               |

@@ -11,7 +11,9 @@
 //    st base_color (1 − F) D G / (4 cos θi);
 //  - diffuse, retro-reflection, fake subsurface and sheen as `principled`, times (1 − st)(1 − dt);
 //  - Lambertian transmission (1 − st) dt base_color / π |cos θo|.
-// h is the half vector of wi and wo mirrored to wi's side.
+// h is the half vector of wi and wo mirrored to wi's side. The straight-through lobe counts only
+// where wo is behind h (wo·h < 0), as Mitsuba's; that test is not symmetric in wi and wo, so this
+// one lobe is not reciprocal (f(wi, wo) ≠ f(wo, wi) near its edge); the others are.
 //
 // Sampling, as Mitsuba: one lobe by u1 with probabilities proportional to st r_sr / 2, st r_st / 2,
 // (1 − st)(1 − dt) r_dr and (1 − st) dt r_dt (the *_sampling_rate parameters); visible normals of

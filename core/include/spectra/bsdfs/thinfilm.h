@@ -6,7 +6,8 @@
 // They replace the base's bare Fresnel term (fresnel_term.h); the base keeps its directions.
 //
 // Base (exactly one of the two):
-//  - a nested `dielectric`, `conductor`, `roughdielectric` or `roughconductor`: the film lies on
+//  - a nested `dielectric`, `conductor`, `roughdielectric`, `roughconductor` or `principled`
+//    (principled.h says which of its lobes the film changes): the film lies on
 //    its surface, between ext_ior and the base's int_ior (or eta + ik). The base must not set its
 //    own ext_ior. A dielectric base is two-sided: light from inside the substrate sees the film in
 //    reverse order (substrate | film | ext). A conductor base is one-sided. On a rough base the
@@ -36,7 +37,7 @@
 // | film_k      | float or spectrum     | 0        | film extinction coefficient k ≥ 0 (absorbing film) |
 // | ext_ior     | float, string         | 1        | exterior index, same forms as film_ior           |
 // | thin_walled | boolean               | false    | free-standing film with ext_ior on both sides (no base) |
-// | (child)     | bsdf                  | none     | the base: dielectric, conductor, roughdielectric or roughconductor |
+// | (child)     | bsdf                  | none     | the base: dielectric, conductor, roughdielectric, roughconductor or principled |
 //
 // Cost: a scene without a thinfilm never runs film optics (the bases hold a null term). A film
 // costs one airy_film_lanes per sample, all four hero wavelengths at once (airy_film.h;
