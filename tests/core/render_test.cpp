@@ -29,6 +29,30 @@ std::string emitting_sphere_room(double albedo, int max_depth, const std::string
   </scene>)";
 }
 
+// What a camera sees of a constant emitter, as linear sRGB channel means.
+Vec3 sky_seen(const std::string& emitter) {
+  const RenderResult r = test::render_xml(R"(<scene version="3.0.0"><integrator type="path"/>)" +
+                                          test::sensor_16px("60", "0, 0, 0", "0, 0, 1") + emitter + "</scene>");
+  return {float(test::mean_channel(r.image, 0)), float(test::mean_channel(r.image, 1)), float(test::mean_channel(r.image, 2))};
+}
+
+TEST(EmitterSpectrum, FloatOrDefaultRadianceIsD65AsMitsuba) {
+  // Mitsuba 3 reads an emitter's float (and its default) as D65 of that luminance, white in
+  // sRGB, and a `spectrum` value as equal energy, pinkish in sRGB: Mitsuba 3.9.1
+  // (llvm_ad_spectral, 256 spp) shows a constant sky of float 1 as (1.0001, 0.9997, 1.0027) and of
+  // <spectrum value="1"/> as (1.2060, 0.9491, 0.9125).
+  const Vec3 by_float = sky_seen(R"(<emitter type="constant"><float name="radiance" value="2"/></emitter>)");
+  const Vec3 by_default = sky_seen(R"(<emitter type="constant"/>)");
+  const Vec3 equal_energy = sky_seen(R"(<emitter type="constant"><spectrum name="radiance" value="1"/></emitter>)");
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_NEAR(by_float[c], 2.0, 0.02) << c;
+    EXPECT_NEAR(by_default[c], 1.0, 0.01) << c;
+  }
+  EXPECT_NEAR(equal_energy.x, 1.2060, 0.012);
+  EXPECT_NEAR(equal_energy.y, 0.9491, 0.01);
+  EXPECT_NEAR(equal_energy.z, 0.9125, 0.01);
+}
+
 TEST(Furnace, EmittingSphereRoomMatchesGeometricSeries) {
   const double rho = 0.5;
   for (int max_depth : {1, 2, 3, 5, 8}) {

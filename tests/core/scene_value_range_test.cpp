@@ -98,12 +98,14 @@ TEST(SceneValueRange, EmitterValuesWhoseProductsOverflowAreRefused) {
     return with_camera("") + "\n<shape type=\"sphere\"><emitter type=\"area\">" + radiance +
            "</emitter></shape>";
   };
-  // Radiance 3e38 rendered 281 NaN/Inf samples with exit 0.
+  // Radiance 3e38 rendered 281 NaN/Inf samples with exit 0. A float radiance is D65 of that
+  // luminance (as Mitsuba), 0.4716 of it at 360 nm.
   const std::string m = build_error(area("<float name=\"radiance\" value=\"3e38\"/>"));
   EXPECT_ERROR_HAS(m, "virtual.xml:3: emitter 'area'");
   EXPECT_ERROR_HAS(m, "parameter 'radiance': an emitted spectrum must be finite and non-negative "
                       "over 360-830 nm, and at most 1e+20 (its products would overflow single "
-                      "precision), got 3e+38 at 360 nm");
+                      "precision), got 1.41485e+38 at 360 nm");
+  EXPECT_ERROR_HAS(build_error(area("<spectrum name=\"radiance\" value=\"3e38\"/>")), "got 3e+38 at 360 nm");
   EXPECT_ERROR_HAS(build_error(area("<rgb name=\"radiance\" value=\"1e30, 1, 1\"/>")), "at most 1e+20");
   EXPECT_ERROR_HAS(build_error(with_camera("") + "\n<emitter type=\"point\"><spectrum name=\"intensity\" "
                                                  "value=\"500:1e25, 600:1\"/></emitter>"),

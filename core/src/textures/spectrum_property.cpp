@@ -47,6 +47,15 @@ std::string short_number(double v) {
   return text;
 }
 
+// A plain number: for an emitter, D65 of that luminance (white in sRGB), as Mitsuba 3 reads an
+// emitter's float and its default (texture_d65); otherwise the same value at every wavelength.
+// A `spectrum` value stays equal energy for both, as in Mitsuba. A negative or non-finite
+// emission stays as it is, for the check below to name it.
+std::shared_ptr<Spectrum> plain_number(float value, Role role) {
+  if (role == Role::Illuminant && value >= 0 && std::isfinite(value)) return make_d65_spectrum(value);
+  return make_uniform_spectrum(value);
+}
+
 std::shared_ptr<Spectrum> read(const SceneNode& node, const std::string& name, float def, Role role) {
   std::shared_ptr<Spectrum> result;
   SourceLocation loc = node.loc;
@@ -55,7 +64,7 @@ std::shared_ptr<Spectrum> read(const SceneNode& node, const std::string& name, f
     switch (p->type) {
       case PropertyType::Float:
       case PropertyType::Integer:
-        result = make_uniform_spectrum(float(p->number));
+        result = plain_number(float(p->number), role);
         break;
       case PropertyType::Rgb:
         if (!(p->vec.x >= 0 && p->vec.y >= 0 && p->vec.z >= 0) || !is_finite(p->vec))
@@ -81,7 +90,7 @@ std::shared_ptr<Spectrum> read(const SceneNode& node, const std::string& name, f
                                        child->type + "' is not supported here yet");
     }
   } else {
-    result = make_uniform_spectrum(def);
+    result = plain_number(def, role);
   }
   if (role == Role::Illuminant) {
     // A light cannot emit negative power; it would subtract from the pixels it reaches. Nor

@@ -2,7 +2,9 @@
 // Reads a spectral parameter of a plugin in any of the forms Mitsuba 3 accepts: a float, an
 // `rgb`, a `spectrum` property (uniform, λ:value pairs or a file), or a nested spectrum plugin
 // (`uniform`, `regular`, `irregular`, `d65`, `srgb`, `blackbody`). The role decides what `rgb` means:
-// a reflectance is upsampled and bounded to [0, 1]; an illuminant is upsampled times D65.
+// a reflectance is upsampled and bounded to [0, 1]; an illuminant is upsampled times D65. For an
+// illuminant a plain float (and the default) is D65 of that luminance, as Mitsuba 3's
+// texture_d65; a `spectrum` value is the same at every wavelength for both roles.
 #include <limits>
 #include <memory>
 #include <string>
