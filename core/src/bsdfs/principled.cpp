@@ -376,21 +376,16 @@ Plugin<BsdfFactory> principled_plugin() {
           [](const SceneNode& node, BuildContext&) -> std::shared_ptr<const Bsdf> { return build_principled_bsdf(node); },
           "Disney's principled BSDF as Mitsuba 3 has it (Blender's Principled BSDF): diffuse, sheen, metallic, "
           "clearcoat and rough glass lobes.",
-          [] {
-            std::vector<ParameterDoc> p = principled_common_docs();
-            const std::vector<ParameterDoc> own = {
-                {"metallic", "float, texture", "0", "in [0, 1]; blend towards a Schlick metal of base_color"},
-                {"specular", "float", "0.5", "in [0, 12.5); η = 2/(1 − √(0.08 specular)) − 1; not with eta"},
-                {"eta", "float", "1.5 (from specular)", "relative index interior/exterior, in (0, 10]; not with specular"},
-                {"spec_trans", "float, texture", "0", "in [0, 1]; blends in the rough glass lobe"},
-                {"clearcoat", "float, texture", "0", "in [0, 1]; the GTR1 coat lobe"},
-                {"clearcoat_gloss", "float, texture", "0", "in [0, 1]; coat α from 0.1 to 0.001"},
-                {"main_specular_sampling_rate", "float", "1", "≥ 0; weight of the specular lobes in sampling"},
-                {"clearcoat_sampling_rate", "float", "1", "≥ 0; weight of the clearcoat in sampling"},
-                {"diffuse_reflectance_sampling_rate", "float", "1", "≥ 0; weight of the diffuse lobe in sampling"}};
-            p.insert(p.end(), own.begin(), own.end());
-            return p;
-          }()};
+          principled_docs({
+            {"metallic", "float, texture", "0", "in [0, 1]; blend towards a Schlick metal of base_color"},
+            {"specular", "float", "0.5", "in [0, 12.5); η = 2/(1 − √(0.08 specular)) − 1; not with eta"},
+            {"eta", "float", "1.5 (from specular)", "relative index interior/exterior, in (0, 10]; not with specular"},
+            {"spec_trans", "float, texture", "0", "in [0, 1]; blends in the rough glass lobe"},
+            {"clearcoat", "float, texture", "0", "in [0, 1]; the GTR1 coat lobe"},
+            {"clearcoat_gloss", "float, texture", "0", "in [0, 1]; coat α from 0.1 to 0.001"},
+            {"main_specular_sampling_rate", "float", "1", "≥ 0; weight of the specular lobes in sampling"},
+            {"clearcoat_sampling_rate", "float", "1", "≥ 0; weight of the clearcoat in sampling"},
+            {"diffuse_reflectance_sampling_rate", "float", "1", "≥ 0; weight of the diffuse lobe in sampling"}})};
 }
 
 }  // namespace spectra

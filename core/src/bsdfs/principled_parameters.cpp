@@ -33,14 +33,16 @@ PrincipledCommon read_principled_common(const SceneNode& node) {
   return c;
 }
 
-std::vector<ParameterDoc> principled_common_docs() {
-  return {{"base_color", "spectrum, rgb, texture", "0.5", "reflectance, in [0, 1]"},
+std::vector<ParameterDoc> principled_docs(const std::vector<ParameterDoc>& own) {
+  std::vector<ParameterDoc> docs = {{"base_color", "spectrum, rgb, texture", "0.5", "reflectance, in [0, 1]"},
           {"roughness", "float, texture", "0.5", "in [0, 1]; GGX α = roughness² (at least 0.001)"},
           {"anisotropic", "float, texture", "0", "in [0, 1]; αx/αy = 1/(1 − 0.9 anisotropic)"},
           {"spec_tint", "float, texture", "0", "in [0, 1]; tints the dielectric reflection towards base_color"},
           {"sheen", "float, texture", "0", "in [0, 1]; grazing sheen"},
           {"sheen_tint", "float, texture", "0", "in [0, 1]; tints the sheen towards base_color"},
           {"flatness", "float, texture", "0", "in [0, 1]; diffuse → fake subsurface (Hanrahan–Krueger-like)"}};
+  docs.insert(docs.end(), own.begin(), own.end());
+  return docs;
 }
 
 std::string describe_weight(const char* name, const PrincipledWeight& w) {

@@ -29,8 +29,8 @@ struct PrincipledCommon {
 };
 
 PrincipledCommon read_principled_common(const SceneNode& node);
-// The rows of the parameter table for what both plugins read.
-std::vector<ParameterDoc> principled_common_docs();
+// The parameter table: the rows of what both plugins read, then a plugin's own.
+std::vector<ParameterDoc> principled_docs(const std::vector<ParameterDoc>& own);
 // "base_color=..., roughness=...", then ", name=..." for each weight in use, for to_string().
 std::string describe_principled_common(const PrincipledCommon& c);
 // ", name=texture" when the weight is in use, else nothing.

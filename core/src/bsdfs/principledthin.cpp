@@ -254,19 +254,14 @@ Plugin<BsdfFactory> principledthin_plugin() {
           [](const SceneNode& node, BuildContext&) -> std::shared_ptr<const Bsdf> { return build_principledthin_bsdf(node); },
           "Disney's thin-surface BSDF as Mitsuba 3 has it: a two-sided sheet with diffuse, sheen, rough specular "
           "reflection and straight-through transmission.",
-          [] {
-            std::vector<ParameterDoc> p = principled_common_docs();
-            const std::vector<ParameterDoc> own = {
-                {"spec_trans", "float, texture", "0", "in [0, 1]; diffuse (0) to specular (1) sheet"},
-                {"diff_trans", "float, texture", "0", "in [0, 2]; diffuse reflection (0) to diffuse transmission (2)"},
-                {"eta", "float, texture", "1.5", "index of the sheet, in (0, 10]"},
-                {"specular_reflectance_sampling_rate", "float", "1", "≥ 0"},
-                {"specular_transmittance_sampling_rate", "float", "1", "≥ 0"},
-                {"diffuse_reflectance_sampling_rate", "float", "1", "≥ 0"},
-                {"diffuse_transmittance_sampling_rate", "float", "1", "≥ 0"}};
-            p.insert(p.end(), own.begin(), own.end());
-            return p;
-          }()};
+          principled_docs({
+            {"spec_trans", "float, texture", "0", "in [0, 1]; diffuse (0) to specular (1) sheet"},
+            {"diff_trans", "float, texture", "0", "in [0, 2]; diffuse reflection (0) to diffuse transmission (2)"},
+            {"eta", "float, texture", "1.5", "index of the sheet, in (0, 10]"},
+            {"specular_reflectance_sampling_rate", "float", "1", "≥ 0"},
+            {"specular_transmittance_sampling_rate", "float", "1", "≥ 0"},
+            {"diffuse_reflectance_sampling_rate", "float", "1", "≥ 0"},
+            {"diffuse_transmittance_sampling_rate", "float", "1", "≥ 0"}})};
 }
 
 }  // namespace spectra
