@@ -23,6 +23,7 @@
 #include "server/render_record.h"
 #include "server/sha256.h"
 #include "spectra/scene/scene_error.h"
+#include "stale_partials.h"
 #include "sweep_command.h"
 #include "sweep_plan.h"
 #include "sweep_results.h"
@@ -185,6 +186,8 @@ int sweep_run_command(int argc, char** argv) {
     if (check_point(o.plan_dir, *p).state == PointState::Done) ++skipped;
     else todo.push_back(p);
   }
+  const size_t stale = remove_stale_partials(plan_results_dir(o.plan_dir), host_name());
+  if (stale > 0) std::printf("removed %zu temporary files left by killed runs on this host\n", stale);
   tbb::task_arena arena(o.threads > 0 ? o.threads : tbb::task_arena::automatic);
   TaskRenderer renderer(plan, o.plan_dir);
   try {

@@ -7,7 +7,7 @@
 - a byte changed in a result makes its point corrupt: status says so, gather exits 1 naming its
   task, and the task's next run renders it again (and only it);
 - a half-written file without its record leaves its point missing, and the rerun renders it
-  again to the same bytes;
+  again to the same bytes and removes this host's leftovers of dead processes (only those);
 - a changed scene file in the plan stops `run` (exit 2);
 - an unknown parameter and a folder without a plan are bad input (exit 2).
 
@@ -16,6 +16,7 @@ usage: sweep_commands_test.py SPECTRA_BINARY SCENE.xml
 import hashlib
 import json
 import os
+import socket
 import subprocess
 import sys
 import tempfile
@@ -99,10 +100,22 @@ def main():
               "a half-written file without a record: the point is missing")
         rc, out, _ = spectra("sweep", "gather", plan, "-o", os.path.join(work, "out3"))
         check(rc == 1 and out.strip() == "1", "gather exits 1 naming task 1")
+        # This host's leftovers: one of a process that is gone, one of a process still running
+        # (this script). Only the first is stale; node7's cannot be checked from here.
+        gone = subprocess.Popen(["true"])
+        gone.wait()
+        host = socket.gethostname()
+        stale = os.path.join(results, f".partial-{host}-{gone.pid}-temperature=4500.png")
+        live = os.path.join(results, f".partial-{host}-{os.getpid()}-temperature=4500.png")
+        for path in (stale, live):
+            open(path, "wb").write(b"half")
         rc, out, _ = spectra("sweep", "run", plan, "--task", "1")
         check(rc == 0 and "1 points rendered, 0 already done" in out
               and open(os.path.join(results, "temperature=4500.exr"), "rb").read() == whole,
               "task 1 renders point 3 again, to the same bytes")
+        check("removed 1 temporary files left by killed runs" in out and not os.path.exists(stale)
+              and os.path.exists(live) and os.path.exists(os.path.join(results, ".partial-node7-4242-temperature=4500.exr")),
+              "the rerun removes this host's leftover of a dead process, and only it")
 
         # The scene on the shared storage changed after planning.
         plan_scene = os.path.join(plan, "scene", os.path.basename(scene))
