@@ -6,9 +6,11 @@
 // - error: for every `--ref-every`-th point, relMSE against its own standalone reference at
 //   `--ref-spp` (a different seed; cached as EXR in `--cache`), of the one-pass point and of a
 //   standalone render at the same spp; their ratio per point, its median and its worst.
+//   `--ref-points V,V,...` takes those values of the sweep instead (say, those whose references
+//   are cached).
 //
 //   one_pass_sweep_bench SCENE NAME=START:STOP:STEP [-D name=value]... [--spp 64] [--ref-spp 4096]
-//                        [--ref-every 1] [--cache DIR] [--threads N]
+//                        [--ref-every 1 | --ref-points V,...] [--cache DIR] [--threads N]
 // e.g. one_pass_sweep_bench scenes/soap_bubble.xml thickness=0:1550:50 --spp 64
 #include <sys/resource.h>
 
@@ -39,6 +41,7 @@ struct Args {
   std::map<std::string, std::string> defines;
   uint32_t spp = 64, ref_spp = 4096;
   int ref_every = 1, threads = 0;
+  std::vector<std::string> ref_points;  // values of the sweep; empty: every ref_every-th
 };
 
 std::string format_value(double v) {
@@ -69,6 +72,14 @@ Args parse(int argc, char** argv) {
     if (s == "--spp") a.spp = uint32_t(std::stoul(next()));
     else if (s == "--ref-spp") a.ref_spp = uint32_t(std::stoul(next()));
     else if (s == "--ref-every") a.ref_every = std::max(1, std::stoi(next()));
+    else if (s == "--ref-points") {
+      const std::string list = next();
+      for (size_t b = 0; b <= list.size();) {
+        const size_t e = std::min(list.find(',', b), list.size());
+        if (e > b) a.ref_points.push_back(list.substr(b, e - b));
+        b = e + 1;
+      }
+    }
     else if (s == "--cache") a.cache = next();
     else if (s == "--threads") a.threads = std::stoi(next());
     else if (s == "-D") {
@@ -84,9 +95,12 @@ Args parse(int argc, char** argv) {
       std::exit(2);
     }
   }
+  for (const std::string& v : a.ref_points)
+    if (std::find(a.values.begin(), a.values.end(), v) == a.values.end())
+      std::fprintf(stderr, "--ref-points: %s is not a value of the sweep\n", v.c_str()), std::exit(2);
   if (a.scene.empty() || a.name.empty()) {
     std::fprintf(stderr, "usage: one_pass_sweep_bench SCENE NAME=START:STOP:STEP [-D n=v] [--spp N] [--ref-spp N] "
-                         "[--ref-every K] [--cache DIR] [--threads N]\n");
+                         "[--ref-every K | --ref-points V,...] [--cache DIR] [--threads N]\n");
     std::exit(2);
   }
   return a;
@@ -188,7 +202,13 @@ int main(int argc, char** argv) {
 
   std::printf("\n%10s %14s %14s %8s\n", a.name.c_str(), "relMSE alone", "relMSE 1-pass", "ratio");
   std::vector<double> ratios;
-  for (size_t k = 0; k < n; k += size_t(a.ref_every)) {
+  std::vector<size_t> measured;
+  for (size_t k = 0; k < n; k += size_t(a.ref_every))
+    if (a.ref_points.empty()) measured.push_back(k);
+  for (const std::string& v : a.ref_points) {
+    measured.push_back(size_t(std::find(a.values.begin(), a.values.end(), v) - a.values.begin()));
+  }
+  for (size_t k : measured) {
     const RgbImage ref = reference(a, a.values[k]);
     const double e_alone = rel_mse(render_alone(a, a.values[k], a.spp, 1).image, ref);
     const double e_sweep = rel_mse(swept[k].image, ref);
