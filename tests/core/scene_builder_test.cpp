@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "spectra/render/integrator.h"
+#include "spectra/render/render.h"
 #include "spectra/render/scene_builder.h"
 #include "spectra/scene/scene_description.h"
 
@@ -46,6 +47,29 @@ TEST(SceneBuilder, UnknownShapeAndEmitterAndIntegrator) {
   EXPECT_NE(build_error(wrap("<shape type=\"teapot\"/>")).find("unknown shape plugin 'teapot'"), std::string::npos);
   EXPECT_NE(build_error(wrap("<emitter type=\"laser\"/>")).find("unknown emitter plugin 'laser'"), std::string::npos);
   EXPECT_NE(build_error(wrap("<integrator type=\"bdpt\"/>")).find("unknown integrator plugin 'bdpt'"), std::string::npos);
+}
+
+// Mitsuba's `moment` wrapper renders its nested integrator: the same image, bit for bit, as that
+// integrator named directly (a max_depth of 2 shows it is the nested one's parameters that count).
+TEST(SceneBuilder, MomentRendersItsNestedIntegrator) {
+  // A sphere before a wall, both diffuse, under a sky: light bounces between them, so the depth shows.
+  const std::string body = R"(<emitter type="constant"/>
+    <shape type="sphere"><transform name="to_world"><translate z="5"/></transform><bsdf type="diffuse"/></shape>
+    <shape type="rectangle"><transform name="to_world"><scale value="4"/><rotate y="1" angle="180"/><translate z="7"/></transform>
+      <bsdf type="diffuse"/></shape>)";
+  const auto image = [&](const std::string& integrator) {
+    const auto scene = build_scene(parse_scene_description(wrap(integrator + body), "/tmp/moment.xml"));
+    return render(*scene, {}).image.pixels;
+  };
+  const std::string path2 = R"(<integrator type="path"><integer name="max_depth" value="2"/></integrator>)";
+  const auto wrapped = image("<integrator type=\"moment\">" + path2 + "</integrator>");
+  EXPECT_EQ(wrapped, image(path2));
+  EXPECT_NE(wrapped, image(R"(<integrator type="path"/>)"));  // the control: depth matters here
+  EXPECT_NE(build_error(wrap(R"(<integrator type="moment"/>)")).find("exactly one nested integrator"), std::string::npos);
+  const std::string two = build_error(wrap(R"(<integrator type="moment">
+    <integrator type="path"/><integrator type="direct"/></integrator>)"));
+  EXPECT_NE(two.find(":5"), std::string::npos) << two;
+  EXPECT_NE(two.find("got 2"), std::string::npos) << two;
 }
 
 TEST(SceneBuilder, UnusedParameterIsAnError) {
