@@ -1,6 +1,7 @@
 #include <cstdio>
 #include <functional>
 #include <map>
+#include <set>
 
 #include "cli_args.h"
 #include "commands.h"
@@ -35,9 +36,12 @@ int info_command(int argc, char** argv) {
   const SceneDescription desc = load_scene_description(scene_path, defines, root_dir);
   for (const std::string& w : desc.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
 
-  // Count plugins by category and type from the description, before building.
+  // Count plugins by category and type from the description, before building. A node declared
+  // once and referenced elsewhere (`ref`) sits in the tree at both places but is one object.
   std::map<std::string, std::map<std::string, int>> plugins;
+  std::set<const SceneNode*> seen;
   std::function<void(const SceneNode&, int)> visit = [&](const SceneNode& n, int depth) {
+    if (!seen.insert(&n).second) return;
     if (depth > 0) ++plugins[n.category][n.type];
     for (const auto& c : n.children)
       if (c) visit(*c, depth + 1);

@@ -72,6 +72,24 @@ TEST(SceneBuilder, MomentRendersItsNestedIntegrator) {
   EXPECT_NE(two.find("got 2"), std::string::npos) << two;
 }
 
+// A sampler and a film declared at scene level by id and referenced from the sensor, as Blender's
+// exporter and Mitsuba's test scenes write them; without an id there is nothing to refer to.
+TEST(SceneBuilder, SensorRefersToSceneLevelSamplerAndFilm) {
+  const auto scene = build_scene(parse_scene_description(R"(<scene version="3.0.0">
+  <sampler type="independent" id="s"><integer name="sample_count" value="7"/></sampler>
+  <film type="hdrfilm" id="f"><integer name="width" value="12"/><integer name="height" value="6"/></film>
+  <sensor type="perspective"><float name="fov" value="45"/><ref id="s"/><ref id="f"/></sensor>
+</scene>)", "/tmp/declared.xml"));
+  EXPECT_EQ(scene->sampler.sample_count, 7u);
+  EXPECT_EQ(scene->film.width, 12);
+  EXPECT_EQ(scene->film.height, 6);
+  const std::string e = build_error(R"(<scene version="3.0.0">
+  <sampler type="independent"/>
+  <sensor type="perspective"/></scene>)");
+  EXPECT_NE(e.find(":2"), std::string::npos) << e;
+  EXPECT_NE(e.find("needs an id"), std::string::npos) << e;
+}
+
 TEST(SceneBuilder, UnusedParameterIsAnError) {
   const std::string e = build_error(wrap("<shape type=\"sphere\"><float name=\"radius\" value=\"1\"/><float name=\"radiuss\" value=\"2\"/></shape>"));
   EXPECT_NE(e.find("radiuss"), std::string::npos) << e;

@@ -58,7 +58,8 @@ class Builder final : public BuildContext {
       const std::string& c = child->category;
       // Declarations (bsdf, texture, spectrum, area emitters) count as used only when something
       // refers to them.
-      if (c != "bsdf" && c != "texture" && c != "spectrum" && c != "emitter") child->used = true;
+      const bool declaration = (c == "sampler" || c == "film" || c == "rfilter") && !child->id.empty();
+      if (c != "bsdf" && c != "texture" && c != "spectrum" && c != "emitter" && !declaration) child->used = true;
       if (c == "shape") {
         if (cancel_ && cancel_->cancelled()) throw Cancelled();
         shape(*child);
@@ -77,6 +78,12 @@ class Builder final : public BuildContext {
         integrator_node = child;
       } else if (c == "bsdf" || c == "texture" || c == "spectrum") {
         // Declared for reference by id; built when a shape uses it.
+      } else if (declaration) {
+        // A sampler, film or rfilter declared by id for the sensor to `ref` (Mitsuba allows any
+        // object at scene level): the sensor builds it where it is referenced.
+      } else if (c == "sampler" || c == "film" || c == "rfilter") {
+        throw SceneError(child->loc, "a " + c + " at scene level needs an id that the sensor refers to "
+                                     "(<ref id=\"...\"/>), or it goes inside the sensor");
       } else {
         throw SceneError(child->loc, "'" + c + "' objects are not supported at scene level");
       }
