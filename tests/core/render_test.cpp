@@ -120,6 +120,45 @@ TEST(PointLight, InverseSquareOverDiffusePlane) {
   }
 }
 
+// A directional light of irradiance E arriving at angle θ from a diffuse plane's normal: the
+// plane's radiance is ρ/π · E cos θ everywhere (Lambert), for both integrators; from below the
+// one-sided plane it is black.
+TEST(DirectionalLight, LambertOverDiffusePlane) {
+  const auto plane_under = [](const std::string& integrator, const std::string& direction) {
+    return test::render_xml(R"(<scene version="3.0.0">
+      <integrator type=")" + integrator + R"("/>
+      )" + test::sensor_16px("1", "0, 0, 3", "0, 0, 0") + R"(
+      <emitter type="directional"><vector name="direction" value=")" + direction + R"("/>
+        <spectrum name="irradiance" type="d65"><float name="scale" value="3"/></spectrum></emitter>
+      <shape type="rectangle"><transform name="to_world"><scale value="10"/></transform>
+        <bsdf type="diffuse"><float name="reflectance" value="0.5"/></bsdf></shape>
+    </scene>)");
+  };
+  for (const std::string integrator : {"direct", "path"}) {
+    // Straight down, then 60° from the normal (the direction's length does not matter).
+    for (const auto& [direction, cos_theta] : {std::pair<std::string, double>{"0, 0, -1", 1.0},
+                                               std::pair<std::string, double>{"1.7320508, 0, -1", 0.5}}) {
+      const RenderResult r = plane_under(integrator, direction);
+      const double expected = 0.5 / M_PI * 3.0 * cos_theta;
+      for (int c = 0; c < 3; ++c)
+        EXPECT_NEAR(test::mean_channel(r.image, c), expected, 0.02 * expected)
+            << integrator << " direction " << direction << " channel " << c;
+      EXPECT_EQ(r.stats.invalid_samples, 0);
+    }
+    const RenderResult below = plane_under(integrator, "0, 0, 1");
+    for (int c = 0; c < 3; ++c) EXPECT_EQ(test::mean_channel(below.image, c), 0.0) << integrator;
+  }
+  const std::string sensor = test::sensor_16px("1", "0, 0, 3", "0, 0, 0");
+  const std::string both = test::build_error(R"(<scene version="3.0.0">)" + sensor + R"(
+      <emitter type="directional"><vector name="direction" value="0,0,-1"/>
+        <transform name="to_world"><rotate x="1" angle="30"/></transform></emitter></scene>)");
+  EXPECT_NE(both.find("not both"), std::string::npos) << both;
+  const std::string zero = test::build_error(R"(<scene version="3.0.0">)" + sensor + R"(
+      <emitter type="directional"><vector name="direction" value="0,0,0"/></emitter></scene>)");
+  EXPECT_NE(zero.find("'direction'"), std::string::npos) << zero;
+  EXPECT_NE(zero.find("nonzero"), std::string::npos) << zero;
+}
+
 TEST(Determinism, BitIdenticalForOneAndTwoThreads) {
   const std::string path = std::string(SPECTRA_SCENES_DIR) + "/cbox.xml";
   const SceneDescription desc = load_scene_description(path, {{"spp", "8"}});

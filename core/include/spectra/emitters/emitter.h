@@ -63,6 +63,10 @@ std::shared_ptr<Emitter> make_constant_emitter(std::shared_ptr<Spectrum> radianc
 // scene loader reads).
 std::shared_ptr<Emitter> make_point_emitter(std::shared_ptr<Spectrum> intensity, Vec3 position);
 
+// `directional`: irradiance E (W·m⁻²·nm⁻¹) travelling along `direction` (any nonzero length)
+// from infinitely far away. Parameters: docs/plugins.md.
+std::shared_ptr<Emitter> make_directional_emitter(std::shared_ptr<Spectrum> irradiance, Vec3 direction);
+
 // `envmap`: an environment map in latitude–longitude layout (Mitsuba 3's plugin and conventions),
 // importance sampled; see core/src/emitters/envmap.cpp for the mapping and the sampling.
 // Parameters: docs/plugins.md (generated from the plugin registry, which is what the

@@ -6,6 +6,7 @@ namespace spectra {
 
 Plugin<EmitterFactory> area_emitter_plugin();
 Plugin<EmitterFactory> point_emitter_plugin();
+Plugin<EmitterFactory> directional_emitter_plugin();
 Plugin<EmitterFactory> constant_emitter_plugin();
 Plugin<EmitterFactory> envmap_emitter_plugin();
 
@@ -13,6 +14,7 @@ const PluginRegistry<EmitterFactory>& emitter_plugins() {
   static const PluginRegistry<EmitterFactory> registry("emitter", {
       area_emitter_plugin(),
       point_emitter_plugin(),
+      directional_emitter_plugin(),
       constant_emitter_plugin(),
       envmap_emitter_plugin()});
   return registry;
