@@ -159,6 +159,33 @@ TEST(DirectionalLight, LambertOverDiffusePlane) {
   EXPECT_NE(zero.find("nonzero"), std::string::npos) << zero;
 }
 
+// A spot light of intensity I at height h, shining down on a diffuse plane of albedo ρ, cutoff
+// 20° and beam width 10°: at angle θ from the axis the plane's radiance is
+// ρ/π · I · falloff(θ) · cos³θ / h² (inverse square at distance h/cos θ, Lambert's cos θ), with
+// Mitsuba 3's falloff: 1 within the beam, (20° − θ)/(20° − 10°) between, 0 beyond the cutoff.
+TEST(SpotLight, FalloffOverDiffusePlane) {
+  const double h = 2.0;
+  for (const auto& [theta_deg, falloff] : {std::pair<double, double>{0, 1.0}, {15, 0.5}, {25, 0.0}}) {
+    const double theta = theta_deg * M_PI / 180.0, x = h * std::tan(theta);
+    const std::string at = std::to_string(x) + ", 0, ";
+    const RenderResult r = test::render_xml(R"(<scene version="3.0.0">
+      )" + test::sensor_16px("1", at + "3", at + "0") + R"(
+      <emitter type="spot"><float name="cutoff_angle" value="20"/><float name="beam_width" value="10"/>
+        <transform name="to_world"><lookat origin="0, 0, 2" target="0, 0, 0" up="0, 1, 0"/></transform>
+        <spectrum name="intensity" type="d65"><float name="scale" value="3"/></spectrum></emitter>
+      <shape type="rectangle"><transform name="to_world"><scale value="10"/></transform>
+        <bsdf type="diffuse"><float name="reflectance" value="0.5"/></bsdf></shape>
+    </scene>)");
+    const double expected = 0.5 / M_PI * 3.0 * falloff * std::pow(std::cos(theta), 3) / (h * h);
+    for (int c = 0; c < 3; ++c)
+      EXPECT_NEAR(test::mean_channel(r.image, c), expected, 0.02 * expected + 1e-9) << theta_deg << "° channel " << c;
+  }
+  const std::string e = test::build_error(R"(<scene version="3.0.0">)" + test::sensor_16px("1", "0,0,3", "0,0,0") +
+                                          R"(<emitter type="spot"><float name="cutoff_angle" value="10"/>
+      <float name="beam_width" value="15"/></emitter></scene>)");
+  EXPECT_NE(e.find("'beam_width'"), std::string::npos) << e;
+}
+
 TEST(Determinism, BitIdenticalForOneAndTwoThreads) {
   const std::string path = std::string(SPECTRA_SCENES_DIR) + "/cbox.xml";
   const SceneDescription desc = load_scene_description(path, {{"spp", "8"}});

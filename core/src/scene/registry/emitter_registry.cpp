@@ -7,6 +7,7 @@ namespace spectra {
 Plugin<EmitterFactory> area_emitter_plugin();
 Plugin<EmitterFactory> point_emitter_plugin();
 Plugin<EmitterFactory> directional_emitter_plugin();
+Plugin<EmitterFactory> spot_emitter_plugin();
 Plugin<EmitterFactory> constant_emitter_plugin();
 Plugin<EmitterFactory> envmap_emitter_plugin();
 
@@ -15,6 +16,7 @@ const PluginRegistry<EmitterFactory>& emitter_plugins() {
       area_emitter_plugin(),
       point_emitter_plugin(),
       directional_emitter_plugin(),
+      spot_emitter_plugin(),
       constant_emitter_plugin(),
       envmap_emitter_plugin()});
   return registry;
