@@ -30,14 +30,19 @@ struct FileFormat {
   std::string not_magic;   // the reason given when it does not, e.g. "no 'ply' magic"
 };
 
+// The one form of a file reader's refusal, std::runtime_error "<kind> \"<path>\": <reason>"
+// ("\"<path>\": <reason>" for an empty kind): SceneNode::with_parameter turns it into the error of
+// the parameter that named the file.
+[[noreturn]] inline void fail_file(const std::string& kind, const std::string& path, const std::string& reason) {
+  throw std::runtime_error((kind.empty() ? std::string() : kind + " ") + "\"" + path + "\": " + reason);
+}
+
 // Throws std::runtime_error "<kind> \"<path>\": <reason>" when the file cannot be read, is
 // larger than `max_file_bytes` or does not start with the format's magic; the last two are
 // found before more than the magic is read.
 inline std::vector<uint8_t> read_whole_file(const std::string& path, const FileFormat& format,
                                             uint64_t max_file_bytes) {
-  auto fail = [&](const std::string& reason) {
-    throw std::runtime_error(format.kind + " \"" + path + "\": " + reason);
-  };
+  auto fail = [&](const std::string& reason) { fail_file(format.kind, path, reason); };
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) fail("file not found");
   if (std::filesystem::is_directory(path, ec)) fail("is a directory, not a file");

@@ -37,9 +37,7 @@
 namespace spectra {
 namespace {
 
-[[noreturn]] void fail(const std::string& path, const std::string& reason) {
-  throw std::runtime_error("OBJ file \"" + path + "\": " + reason);
-}
+[[noreturn]] void fail(const std::string& path, const std::string& reason) { fail_file("OBJ file", path, reason); }
 
 std::string first_line(const std::string& text) {
   std::string s = text.substr(0, text.find('\n'));

@@ -41,9 +41,7 @@
 namespace spectra {
 namespace {
 
-[[noreturn]] void fail(const std::string& path, const std::string& reason) {
-  throw std::runtime_error("PLY file \"" + path + "\": " + reason);
-}
+[[noreturn]] void fail(const std::string& path, const std::string& reason) { fail_file("PLY file", path, reason); }
 
 
 // ---------------------------------------------------------------------------------------------

@@ -52,9 +52,7 @@ constexpr uint32_t kDoublePrecision = 0x2000;
 constexpr uint64_t kDeflateMaxRatio = 1032;
 constexpr size_t kMaxNameBytes = 1 << 16;
 
-[[noreturn]] void fail(const std::string& path, const std::string& reason) {
-  throw std::runtime_error("serialized mesh file \"" + path + "\": " + reason);
-}
+[[noreturn]] void fail(const std::string& path, const std::string& reason) { fail_file("serialized mesh file", path, reason); }
 
 
 uint16_t le16(const uint8_t* p) { return static_cast<uint16_t>(p[0] | (p[1] << 8)); }

@@ -28,9 +28,7 @@ namespace spectra {
 
 namespace {
 
-[[noreturn]] void fail(const std::string& path, const std::string& reason) {
-  throw std::runtime_error("\"" + path + "\": " + reason);
-}
+[[noreturn]] void fail(const std::string& path, const std::string& reason) { fail_file("", path, reason); }
 
 // What one texel costs while it loads: up to three floats kept, and the decoder's buffer of up
 // to three 16-bit samples.
