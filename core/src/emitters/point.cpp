@@ -1,5 +1,6 @@
 #include <cmath>
 
+#include "emitters/point_light_sample.h"
 #include "spectra/emitters/emitter.h"
 #include "spectra/scene/plugin_registry.h"
 #include "spectra/textures/spectrum_property.h"
@@ -17,17 +18,10 @@ class PointEmitter final : public Emitter {
       : intensity_(std::move(intensity)), position_(position) {}
 
   std::optional<EmitterSample> sample(Vec3 ref, Vec2, const SampledWavelengths& w) const override {
-    const Vec3 d = position_ - ref;
-    const float dist2 = squared_norm(d);
-    if (!(dist2 > 0)) return std::nullopt;
-    EmitterSample e;
-    e.dist = std::sqrt(dist2);
-    e.wi = d / e.dist;
-    e.p = position_;
+    float inv_dist2 = 0;
+    std::optional<EmitterSample> e = point_light_sample(position_, ref, &inv_dist2);
     // A delta distribution: pdf 1 and radiance I / r², so that f·L/pdf is the contribution.
-    e.pdf = 1.0f;
-    e.is_delta = true;
-    e.radiance = intensity_->sample(w) * (1.0f / dist2);
+    if (e) e->radiance = intensity_->sample(w) * inv_dist2;
     return e;
   }
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "emitters/point_light_sample.h"
 #include "spectra/emitters/emitter.h"
 #include "spectra/scene/plugin_registry.h"
 #include "spectra/textures/spectrum_property.h"
@@ -29,19 +30,13 @@ class SpotEmitter final : public Emitter {
   }
 
   std::optional<EmitterSample> sample(Vec3 ref, Vec2, const SampledWavelengths& w) const override {
-    const Vec3 d = position_ - ref;
-    const float dist2 = squared_norm(d);
-    if (!(dist2 > 0)) return std::nullopt;
-    EmitterSample e;
-    e.dist = std::sqrt(dist2);
-    e.wi = d / e.dist;
-    e.p = position_;
-    const float f = falloff(-e.wi);
+    float inv_dist2 = 0;
+    std::optional<EmitterSample> e = point_light_sample(position_, ref, &inv_dist2);
+    if (!e) return e;
+    const float f = falloff(-e->wi);
     if (!(f > 0)) return std::nullopt;
-    // A delta distribution: pdf 1 and radiance I·falloff / r², as for a point light.
-    e.pdf = 1.0f;
-    e.is_delta = true;
-    e.radiance = intensity_->sample(w) * (f / dist2);
+    // Radiance I·falloff / r², as for a point light.
+    e->radiance = intensity_->sample(w) * (f * inv_dist2);
     return e;
   }
 
