@@ -1,6 +1,7 @@
 #include <cmath>
 
 #include "spectra/emitters/emitter.h"
+#include "spectra/math/warp.h"
 #include "spectra/scene/plugin_registry.h"
 #include "spectra/textures/spectrum_property.h"
 
@@ -36,6 +37,28 @@ class AreaEmitter final : public Emitter {
 
   float pdf(Vec3 ref, const SurfaceInteraction* on_light, Vec3) const override {
     return on_light ? shape_->pdf_direction(ref, *on_light) : 0.0f;
+  }
+
+  bool emits_particles() const override { return true; }
+
+  // A point by area, then a cosine-weighted direction about its front normal: the weight
+  // Le·cos θ / (pdf_A · cos θ/π) is Le·π/pdf_A, the same for every direction.
+  std::optional<EmittedRay> sample_emission(Vec2 u_pos, Vec2 u_dir, const SampledWavelengths& w,
+                                            const BoundingSphere&) const override {
+    const ShapeSample s = shape_->sample_position(u_pos);
+    const Vec3 local = warp::square_to_cosine_hemisphere(u_dir);
+    if (!(s.pdf > 0) || !(local.z > 0)) return std::nullopt;
+    EmittedRay e;
+    e.p = s.p;
+    e.n = s.n;
+    SurfaceInteraction si;
+    si.p = s.p;
+    si.n_geo = s.n;
+    e.ray = si.spawn(Frame(s.n).to_world(local));
+    e.pdf_pos = s.pdf;
+    e.pdf_dir = local.z * kInvPi;
+    e.weight = radiance_->sample(w) * (kPi / s.pdf);
+    return e;
   }
 
   std::optional<SampledSpectrum> uniform_radiance(const SampledWavelengths& w) const override {

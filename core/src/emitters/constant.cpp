@@ -32,6 +32,17 @@ class ConstantEmitter final : public Emitter {
     return warp::square_to_uniform_sphere_pdf();
   }
 
+  bool emits_particles() const override { return true; }
+
+  // The direction as next-event estimation samples it from the scene's centre (its density does
+  // not depend on the reference point), then a point on the scene's bounding disk.
+  std::optional<EmittedRay> sample_emission(Vec2 u_pos, Vec2 u_dir, const SampledWavelengths& w,
+                                            const BoundingSphere& scene) const override {
+    const std::optional<EmitterSample> toward = sample(scene.center, u_dir, w);
+    if (!toward) return std::nullopt;
+    return emit_from_environment(*toward, u_pos, scene);
+  }
+
   std::optional<SampledSpectrum> uniform_radiance(const SampledWavelengths& w) const override {
     return radiance_->sample(w);
   }

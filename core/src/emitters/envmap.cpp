@@ -115,6 +115,17 @@ class EnvmapEmitter final : public Emitter {
     return distribution_.pdf(Vec2(s, uv.y)) / (2 * kPi * kPi * sin_theta);
   }
 
+  bool emits_particles() const override { return true; }
+
+  // The direction as next-event estimation samples it from the scene's centre (its density does
+  // not depend on the reference point), then a point on the scene's bounding disk.
+  std::optional<EmittedRay> sample_emission(Vec2 u_pos, Vec2 u_dir, const SampledWavelengths& w,
+                                            const BoundingSphere& scene) const override {
+    const std::optional<EmitterSample> toward = sample(scene.center, u_dir, w);
+    if (!toward) return std::nullopt;
+    return emit_from_environment(*toward, u_pos, scene);
+  }
+
   std::string to_string() const override {
     std::ostringstream s;
     s << "envmap(" << name_ << ", " << w_ << "×" << h_ << ", scale=" << scale_ << ")";

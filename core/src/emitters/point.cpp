@@ -1,6 +1,7 @@
 #include <cmath>
 
 #include "spectra/emitters/emitter.h"
+#include "spectra/math/warp.h"
 #include "spectra/scene/plugin_registry.h"
 #include "spectra/textures/spectrum_property.h"
 
@@ -32,6 +33,21 @@ class PointEmitter final : public Emitter {
   }
 
   float pdf(Vec3, const SurfaceInteraction*, Vec3) const override { return 0.0f; }
+
+  bool emits_particles() const override { return true; }
+
+  // A delta position and a uniform direction: the weight is I / (1/4π).
+  std::optional<EmittedRay> sample_emission(Vec2, Vec2 u_dir, const SampledWavelengths& w,
+                                            const BoundingSphere&) const override {
+    EmittedRay e;
+    e.p = e.ray.o = position_;
+    e.ray.d = warp::square_to_uniform_sphere(u_dir);
+    e.pdf_pos = 1.0f;
+    e.pdf_dir = warp::square_to_uniform_sphere_pdf();
+    e.delta_position = true;
+    e.weight = intensity_->sample(w) * (1.0f / e.pdf_dir);
+    return e;
+  }
 
   std::string to_string() const override { return "point(intensity=" + intensity_->to_string() + ")"; }
 

@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "render/render_tiles.h"
+#include "spectra/render/integrator.h"
 #include "spectra/render/render_scene.h"
 
 namespace spectra {
@@ -137,9 +138,10 @@ RenderResult render(const RenderScene& scene, const RenderSettings& settings,
                     const ProgressCallback& progress, const CancelToken* cancel) {
   if (!scene.camera || !scene.integrator)
     throw std::invalid_argument("render: scene has no camera or integrator");
+  const Integrator& integrator = *scene.integrator;
+  if (RenderResult particles; integrator.render_image(scene, settings, progress, cancel, particles)) return particles;
   std::deque<Film> films;
   films.emplace_back(scene.film);
-  const Integrator& integrator = *scene.integrator;
   const RenderStats stats = render_tiles(
       scene, settings, films, nullptr,
       [&](const Ray* rays, SampledWavelengths* w, Sampler* const* samplers, int count, SampledSpectrum* L, bool*,

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "spectra/emitters/emitted_ray.h"
 #include "spectra/math/ray.h"
 #include "spectra/color/sampled_spectrum.h"
 #include "spectra/color/sampled_wavelengths.h"
@@ -45,6 +46,16 @@ class Emitter {
   // area light, a constant sky): the points of a one-pass sweep evaluate it once per path. None
   // when it varies over the emitter.
   virtual std::optional<SampledSpectrum> uniform_radiance(const SampledWavelengths& /*w*/) const { return std::nullopt; }
+  // Whether sample_emission() can start particles here; the particle tracer refuses a scene with
+  // an emitter that cannot (SceneError naming it).
+  virtual bool emits_particles() const { return false; }
+  // A particle leaving the emitter (emitted_ray.h), from two pairs of uniform numbers: u_pos
+  // places it, u_dir aims it. `scene` bounds the geometry, for environment emitters. None when
+  // the draw emits nothing.
+  virtual std::optional<EmittedRay> sample_emission(Vec2 /*u_pos*/, Vec2 /*u_dir*/, const SampledWavelengths&,
+                                                    const BoundingSphere& /*scene*/) const {
+    return std::nullopt;
+  }
   virtual std::string to_string() const = 0;
 };
 

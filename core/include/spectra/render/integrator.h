@@ -5,6 +5,7 @@
 #include <string>
 
 #include "spectra/math/ray.h"
+#include "spectra/render/render.h"
 #include "spectra/color/sampled_spectrum.h"
 #include "spectra/color/sampled_wavelengths.h"
 
@@ -33,6 +34,14 @@ class Integrator {
     for (int i = 0; i < count; ++i) L[i] = Li(scene, rays[i], w[i], *samplers[i], stats);
   }
   virtual std::string to_string() const = 0;
+  // An integrator whose paths start at the emitters (the particle tracer) makes the whole image
+  // itself: render() calls this instead of its tile loop over camera rays, and takes `out` when it
+  // returns true. The camera-ray integrators return false.
+  virtual bool render_image(const RenderScene& /*scene*/, const RenderSettings& /*settings*/,
+                            const ProgressCallback& /*progress*/, const CancelToken* /*cancel*/,
+                            RenderResult& /*out*/) const {
+    return false;
+  }
   // The form that renders all points of a one-pass sweep together (core/src/render/one_pass/), or null
   // when this integrator has none (such a sweep renders point by point).
   virtual std::unique_ptr<OnePassIntegrator> one_pass() const;
@@ -55,5 +64,19 @@ std::unique_ptr<Integrator> make_path_integrator(int max_depth, int rr_depth, bo
 // | hide_emitters   | boolean | false   | emitters seen directly appear black  |
 std::unique_ptr<Integrator> make_direct_integrator(int emitter_samples, int bsdf_samples,
                                                    bool hide_emitters);
+
+// `ptracer`: particle tracing (light tracing), Mitsuba 3's plugin and parameters. Paths start at
+// the emitters and every vertex that is not on a delta-only surface connects to the camera and
+// splats to the film (core/src/render/integrators/ptracer.cpp). Sees what reaches the camera
+// from a diffuse or glossy surface or an emitter: caustics on diffuse surfaces, but not a
+// caustic seen through glass or in a mirror, nor a point light itself.
+// | parameter | type    | default | meaning                                                      |
+// |-----------|---------|---------|--------------------------------------------------------------|
+// | max_depth | integer | -1      | longest path in segments, light to camera; -1: no limit      |
+// | rr_depth  | integer | 5       | path length from which Russian roulette may end paths        |
+// | hide_emitters | boolean | false | emitters seen directly by the camera appear black          |
+// | samples_per_pass | integer | -1 | light paths per pixel in each pass; -1: one pass          |
+std::unique_ptr<Integrator> make_ptracer_integrator(int max_depth, int rr_depth, bool hide_emitters,
+                                                    int samples_per_pass);
 
 }  // namespace spectra

@@ -6,11 +6,13 @@ namespace spectra {
 
 Plugin<IntegratorFactory> path_integrator_plugin();
 Plugin<IntegratorFactory> direct_integrator_plugin();
+Plugin<IntegratorFactory> ptracer_integrator_plugin();
 
 const PluginRegistry<IntegratorFactory>& integrator_plugins() {
   static const PluginRegistry<IntegratorFactory> registry("integrator", {
       path_integrator_plugin(),
-      direct_integrator_plugin()});
+      direct_integrator_plugin(),
+      ptracer_integrator_plugin()});
   return registry;
 }
 

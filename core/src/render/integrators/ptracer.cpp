@@ -1,0 +1,292 @@
+// `ptracer`: particle tracing, Mitsuba 3's integrator of that name (src/integrators/ptracer.cpp
+// there) with its parameters. Each light path starts at an emitter chosen uniformly, and every
+// vertex that can scatter into a direction of its choice (a surface with a smooth lobe, or the
+// emitter itself) is joined to the pinhole by a shadow ray and splats its contribution where it
+// lands on the film (Veach 1997 §10.2, "light tracing"; pbrt-v4's BDPT with t = 1).
+//
+// Transport is of importance, not radiance, so the BSDF is used in its adjoint form
+// (Veach 1997 ch. 5):
+//  - The BSDFs sample a direction on the light side of a vertex given the camera side. A light
+//    path knows its light side and samples the camera side, so it asks them with the roles swapped
+//    and corrects what differs. Reflection is symmetric. Refraction is not: the radiance BSDF
+//    scales by 1/η² for the relative index η = η_t/η_i it crosses (Veach §5.2, eq. 5.11; the
+//    BSDFs' sample weight carries that factor), while importance crosses unscaled (the flux a
+//    particle carries is only split by Fresnel), so the sample weight is multiplied by η².
+//  - Shading normals make every BSDF non-symmetric (Veach §5.3, eq. 5.19; pbrt-v4's
+//    CorrectShadingNormal): the BSDFs' cosine is the shading normal's, the geometry's is the
+//    true one, so a light path's step from ωo (towards the light) to ωi gains
+//    |ωo·ns| |ωi·ng| / (|ωo·ng| |ωi·ns|).
+//  - At a connection the BSDF is evaluated with its own roles (camera side ωc, light side ωo),
+//    f(ωc, ωo)|ωo·ns|, which is the radiance BSDF and needs no η² correction; the geometry gives
+//    |ωc·ng| at the vertex and the shading-normal correction 1/|ωo·ng|.
+//
+// Hero wavelengths are carried throughout; a dispersive refraction terminates the secondaries as
+// in the path integrator (the BSDF does that in its sample call). Each path has N = spp × pixels
+// light paths' share; the film is scaled by pixels / paths traced (splat_film.h).
+//
+// `hide_emitters` follows Mitsuba: the emitter vertex's own connection to the camera (an emitter
+// seen directly) is not made. An environment emitter's vertex is at infinity: its connection is a
+// camera ray from a uniform film position that escapes (Mitsuba's sample_visible_emitters draws
+// that direction by the emitter's light sampling instead, which rarely lands in a narrow view of
+// a constant sky). A point light is never seen directly (as in `path`).
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "render/integrators/particle_blocks.h"
+#include "render/integrators/path_terms.h"
+#include "spectra/render/integrator.h"
+#include "spectra/render/render_scene.h"
+#include "spectra/render/sampler.h"
+#include "spectra/scene/plugin_registry.h"
+#include "spectra/scene/scene_error.h"
+
+namespace spectra {
+
+namespace {
+
+BoundingSphere bounding_sphere(const RenderScene& scene) {
+  Bounds3 b;
+  for (const auto& shape : scene.shapes()) {
+    const Bounds3 s = shape->bounds();
+    b.expand(s.lo);
+    b.expand(s.hi);
+  }
+  BoundingSphere sphere;
+  if (scene.shapes().empty()) return sphere;
+  sphere.center = (b.lo + b.hi) * 0.5f;
+  // A little larger, so that rays from the bounding disk do not start on the outermost surface.
+  sphere.radius = norm(b.hi - b.lo) * 0.5f * 1.001f + 1e-4f;
+  return sphere;
+}
+
+// What a light path carries from vertex to vertex.
+struct Particle {
+  Ray ray;
+  SampledSpectrum beta;  // flux: the emitted weight over the choice pdf, times the scattering weights
+  SampledSpectrum throughput{1.0f};  // the scattering weights alone, for Russian roulette
+  const Spectrum* medium_sigma_a = nullptr;  // as PathState's in path.cpp
+  int segments = 1;  // from the emitter to the vertex the ray will find
+};
+
+class ParticleTracer final : public Integrator {
+ public:
+  ParticleTracer(int max_depth, int rr_depth, bool hide, int samples_per_pass)
+      : max_depth_(max_depth < 0 ? std::numeric_limits<int>::max() : max_depth), rr_depth_(rr_depth),
+        hide_emitters_(hide), samples_per_pass_(samples_per_pass) {}
+
+  SampledSpectrum Li(const RenderScene&, const Ray&, SampledWavelengths&, Sampler&, PathStats&) const override {
+    throw std::logic_error("ptracer traces paths from the emitters and has no radiance along a camera ray");
+  }
+
+  std::string to_string() const override {
+    return "ptracer(max_depth=" + depth_text(max_depth_) + ", rr_depth=" + std::to_string(rr_depth_) +
+           ", samples_per_pass=" + std::to_string(samples_per_pass_) + ")";
+  }
+
+  bool render_image(const RenderScene& scene, const RenderSettings& settings, const ProgressCallback& progress,
+                    const CancelToken* cancel, RenderResult& out) const override {
+    if (!scene.camera) throw std::invalid_argument("render: scene has no camera");
+    for (const auto& e : scene.emitters())
+      if (!e->emits_particles())
+        throw SceneError("the ptracer integrator needs emitters that emit particles, and " + e->to_string() +
+                         " cannot; render this scene with `path`");
+    SamplerSettings sampler_settings = scene.sampler;
+    if (settings.spp) sampler_settings.sample_count = settings.spp;
+    if (settings.seed) sampler_settings.seed = *settings.seed;
+    const std::unique_ptr<Sampler> prototype = make_sampler(sampler_settings);
+    const int width = scene.film.width, height = scene.film.height;
+    const uint64_t pixels = uint64_t(width) * uint64_t(height);
+    const uint64_t particles = uint64_t(sampler_settings.sample_count) * pixels;
+    const uint64_t per_pass = samples_per_pass_ > 0 ? uint64_t(samples_per_pass_) * pixels : 0;
+    const BoundingSphere sphere = bounding_sphere(scene);
+
+    SplatFilm film(scene.film);
+    const ParticleRunStats run = run_particle_blocks(
+        scene.emitters().empty() ? 0 : particles, per_pass, settings.threads, film,
+        [&](uint64_t first, uint64_t last, std::vector<Splat>& splats, PathStats& stats) {
+          const std::unique_ptr<Sampler> sampler = prototype->clone();
+          for (uint64_t i = first; i < last; ++i) {
+            const ParticleSamplerKey key = particle_sampler_key(i, width, height);
+            sampler->start_pixel_sample(key.px, key.py, key.sample_index);
+            trace(scene, sphere, *sampler, splats, stats);
+          }
+        },
+        progress, cancel);
+    const double scale = run.particles_done ? double(pixels) / double(run.particles_done) : 0.0;
+    out.image = film.develop(scale);
+    if (scene.film.spectral_bins > 0) out.spectral = film.develop_spectral(scale);
+    out.stats = run.render;
+    out.stats.invalid_samples = film.invalid_samples();
+    return true;
+  }
+
+ private:
+  static std::string depth_text(int d) { return d == std::numeric_limits<int>::max() ? "-1" : std::to_string(d); }
+
+  // Adds the splat of `value` (already times the camera importance) seen along `shadow`, when the
+  // value is worth a ray and the ray is clear. A value that is not finite is kept for the film
+  // to count and drop.
+  static void splat_if_visible(const RenderScene& scene, const Ray& shadow, const CameraConnection& c,
+                               const SampledSpectrum& value, const SampledWavelengths& w, std::vector<Splat>& splats,
+                               PathStats& stats) {
+    if (value.is_finite() && value.is_black()) return;
+    if (value.is_finite()) {
+      ++stats.rays;
+      if (scene.occluded(shadow)) return;
+    }
+    splats.push_back({c.film_pos, value, w});
+  }
+
+  // One light path: its emitter vertex, then the vertices it finds.
+  void trace(const RenderScene& scene, const BoundingSphere& sphere, Sampler& sampler, std::vector<Splat>& splats,
+             PathStats& stats) const {
+    SampledWavelengths w = SampledWavelengths::sample(sampler.get_1d());
+    const auto& emitters = scene.emitters();
+    const size_t n = emitters.size();
+    const Emitter& emitter = *emitters[std::min(size_t(sampler.get_1d() * n), n - 1)];
+    const float choice_pdf = 1.0f / float(n);
+    const Vec2 u_pos = sampler.get_2d(), u_dir = sampler.get_2d(), u_visible = sampler.get_2d();
+    const std::optional<EmittedRay> e = emitter.sample_emission(u_pos, u_dir, w, sphere);
+    if (!hide_emitters_ && max_depth_ >= 1) connect_emitter(scene, emitter, e, u_visible, choice_pdf, w, splats, stats);
+    if (!e || max_depth_ < 2) return;
+
+    Particle p;
+    p.ray = e->ray;
+    p.beta = e->weight * (1.0f / choice_pdf);
+    while (true) {
+      const std::optional<SurfaceInteraction> si = scene.intersect(p.ray);
+      ++stats.rays;
+      if (p.medium_sigma_a) {
+        p.beta *= transmittance(*p.medium_sigma_a, w, si ? norm(si->p - p.ray.o) : std::numeric_limits<float>::infinity());
+        if (p.beta.is_black()) return;
+      }
+      if (!si || !si->shape->bsdf) return;
+      const Bsdf& bsdf = *si->shape->bsdf;
+      const Vec3 wo_world = -p.ray.d;
+      const Vec3 wo = si->shading.to_local(wo_world);
+      if (bsdf.has_smooth()) connect_vertex(scene, *si, bsdf, p, wo_world, wo, w, splats, stats);
+      // The next vertex's connection would make a path of segments + 2.
+      if (p.segments + 2 > max_depth_) return;
+      const float u_lobe = sampler.get_1d();
+      const Vec2 u2 = sampler.get_2d();
+      const bool was_terminated = w.secondary_terminated();
+      const std::optional<BsdfSample> bs = bsdf.sample(*si, wo, u_lobe, u2, w);
+      if (!bs || !(bs->pdf > 0)) return;
+      if (!was_terminated && w.secondary_terminated()) ++stats.secondary_terminated;
+      const Vec3 wi_world = si->shading.to_world(bs->wo);
+      SampledSpectrum weight = bs->weight;
+      if (bs->lobe & (kBsdfDeltaTransmission | kBsdfGlossyTransmission | kBsdfDiffuseTransmission))
+        weight *= bs->eta * bs->eta;
+      weight *= shading_normal_correction(*si, wo_world, wi_world);
+      p.beta *= weight;
+      p.throughput *= weight;
+      if ((bs->lobe & (kBsdfDeltaTransmission | kBsdfGlossyTransmission)) && bsdf.interior_sigma_a())
+        p.medium_sigma_a = cos_theta(bs->wo) < 0 ? bsdf.interior_sigma_a() : nullptr;
+      p.ray = si->spawn(wi_world);
+      ++p.segments;
+      const float q_max = p.throughput.max_value();
+      if (!(q_max > 0)) return;
+      if (p.segments + 1 > rr_depth_) {
+        const float q = std::min(q_max, 0.95f);
+        if (sampler.get_1d() >= q) return;
+        p.beta *= 1.0f / q;
+        p.throughput *= 1.0f / q;
+      }
+    }
+  }
+
+  // Veach 1997 eq. 5.19 for the step from wo (towards the light) to wi (the sampled direction),
+  // both in world space; 0 where a direction grazes the true surface.
+  static float shading_normal_correction(const SurfaceInteraction& si, Vec3 wo, Vec3 wi) {
+    const float num = std::fabs(dot(wo, si.shading.n)) * std::fabs(dot(wi, si.n_geo));
+    const float den = std::fabs(dot(wo, si.n_geo)) * std::fabs(dot(wi, si.shading.n));
+    return den > 0 ? num / den : 0.0f;
+  }
+
+  // The light path so far, ending at `si` and turned towards the camera.
+  void connect_vertex(const RenderScene& scene, const SurfaceInteraction& si, const Bsdf& bsdf, const Particle& p,
+                      Vec3 wo_world, Vec3 wo, const SampledWavelengths& w, std::vector<Splat>& splats,
+                      PathStats& stats) const {
+    if (p.segments + 1 > max_depth_) return;
+    const std::optional<CameraConnection> c = scene.camera->connect(si.p);
+    if (!c) return;
+    const float cos_o_geo = std::fabs(dot(wo_world, si.n_geo));
+    if (!(cos_o_geo > 0)) return;
+    SampledWavelengths wc = w;
+    const SampledSpectrum f = bsdf.eval(si, si.shading.to_local(c->wi), wo, wc);
+    SampledSpectrum value = p.beta * f * (std::fabs(dot(c->wi, si.n_geo)) / cos_o_geo * c->importance);
+    if (p.medium_sigma_a) value *= transmittance(*p.medium_sigma_a, wc, c->dist);
+    splat_if_visible(scene, si.spawn_to(scene.camera->position()), *c, value, wc, splats, stats);
+  }
+
+  // The emitter seen directly: the light path of one segment.
+  void connect_emitter(const RenderScene& scene, const Emitter& emitter, const std::optional<EmittedRay>& e,
+                       Vec2 u_visible, float choice_pdf, const SampledWavelengths& w, std::vector<Splat>& splats,
+                       PathStats& stats) const {
+    const PerspectiveCamera& camera = *scene.camera;
+    if (emitter.is_environment()) {
+      // A ray from a uniform film position has the density We, so Le·We/pdf is Le: the camera's
+      // own sampling, which finds a sky in a narrow view where the emitter's (uniform, for a
+      // constant sky) would rarely land in the image. Mitsuba draws the direction by the
+      // emitter's sampling instead.
+      CameraConnection c;
+      c.film_pos = Vec2(u_visible.x * float(scene.film.width), u_visible.y * float(scene.film.height));
+      const Ray ray = camera.generate_ray(c.film_pos);
+      const SampledSpectrum value = emitter.eval_environment(ray.d, w) * (1.0f / choice_pdf);
+      splat_if_visible(scene, ray, c, value, w, splats, stats);
+      return;
+    }
+    if (!e || e->delta_position) return;
+    const std::optional<CameraConnection> c = camera.connect(e->p);
+    if (!c) return;
+    SurfaceInteraction at;
+    at.p = e->p;
+    at.n_geo = e->n;
+    at.shading = Frame(e->n);
+    const SampledSpectrum Le = emitter.eval_surface(at, c->wi, w);
+    const SampledSpectrum value = Le * (std::fabs(dot(e->n, c->wi)) * c->importance / (e->pdf_pos * choice_pdf));
+    splat_if_visible(scene, at.spawn_to(camera.position()), *c, value, w, splats, stats);
+  }
+
+  int max_depth_, rr_depth_;
+  bool hide_emitters_;
+  int samples_per_pass_;
+};
+
+}  // namespace
+
+std::unique_ptr<Integrator> make_ptracer_integrator(int max_depth, int rr_depth, bool hide_emitters,
+                                                    int samples_per_pass) {
+  return std::make_unique<ParticleTracer>(max_depth, rr_depth, hide_emitters, samples_per_pass);
+}
+
+Plugin<IntegratorFactory> ptracer_integrator_plugin() {
+  return {"ptracer",
+          [](const SceneNode& node) {
+            const bool hide = node.get_bool("hide_emitters", false);
+            const int64_t max_depth = node.get_int("max_depth", -1);
+            const int64_t rr_depth = node.get_int("rr_depth", 5);
+            const int64_t per_pass = node.get_int("samples_per_pass", -1);
+            constexpr int64_t kMax = std::numeric_limits<int>::max();
+            if (max_depth < -1 || max_depth == 0 || max_depth > kMax)
+              node.fail("max_depth", "must be -1 (unlimited) or lie in [1, " + std::to_string(kMax) + "], got " +
+                                         std::to_string(max_depth));
+            if (rr_depth < 1 || rr_depth > kMax)
+              node.fail("rr_depth", "must lie in [1, " + std::to_string(kMax) + "], got " + std::to_string(rr_depth));
+            if (per_pass < -1 || per_pass == 0 || per_pass > kMax)
+              node.fail("samples_per_pass", "must be -1 (one pass) or lie in [1, " + std::to_string(kMax) +
+                                                "], got " + std::to_string(per_pass));
+            return make_ptracer_integrator(int(max_depth), int(rr_depth), hide, int(per_pass));
+          },
+          "Particle tracing from the emitters, each vertex joined to the camera (Mitsuba 3's ptracer): caustics on "
+          "diffuse surfaces.",
+          {{"max_depth", "integer", "-1", "longest path in segments, light to camera; -1: no limit"},
+           {"rr_depth", "integer", "5", "path length from which Russian roulette may end paths"},
+           {"hide_emitters", "boolean", "false", "emitters seen directly by the camera appear black"},
+           {"samples_per_pass", "integer", "-1",
+            "light paths per pixel in each pass; -1: one pass (the image does not depend on it)"}}};
+}
+
+}  // namespace spectra
