@@ -28,48 +28,50 @@ SplatFilm::SplatFilm(const FilmSettings& settings) : settings_(settings) {
   if (settings.spectral_bins > 0) spectral_.assign(pixels * size_t(settings.spectral_bins), 0.0);
 }
 
-void SplatFilm::add_to_pixel(int x, int y, double weight, Vec3 xyz, const int* bin, const float* value) {
+void SplatFilm::add_to_pixel(int x, int y, double weight, const PreparedSplat& s) {
   const size_t pixel = size_t(y) * size_t(settings_.width) + size_t(x);
   double* p = &xyz_[3 * pixel];
-  p[0] += weight * xyz.x;
-  p[1] += weight * xyz.y;
-  p[2] += weight * xyz.z;
+  p[0] += weight * s.xyz.x;
+  p[1] += weight * s.xyz.y;
+  p[2] += weight * s.xyz.z;
   if (spectral_.empty()) return;
-  double* s = &spectral_[pixel * size_t(settings_.spectral_bins)];
+  double* bins = &spectral_[pixel * size_t(settings_.spectral_bins)];
   for (int i = 0; i < kNumWavelengths; ++i)
-    if (bin[i] >= 0) s[bin[i]] += weight * value[i];
+    if (s.bin[i] >= 0) bins[s.bin[i]] += weight * s.value[i];
 }
 
-void SplatFilm::add(const Splat& splat) {
-  const Vec3 xyz = cie::xyz_from_samples(splat.value, splat.w);
-  if (!splat.value.is_finite() || !is_finite(xyz)) {
-    ++invalid_samples_;
-    return;
-  }
+PreparedSplat SplatFilm::prepare(const Splat& splat) const {
+  PreparedSplat out;
+  out.film_pos = splat.film_pos;
+  out.xyz = cie::xyz_from_samples(splat.value, splat.w);
+  out.valid = splat.value.is_finite() && is_finite(out.xyz);
+  for (int i = 0; i < kNumWavelengths; ++i) out.bin[i] = -1, out.value[i] = 0;
   // Spectral bins as Film's (film.cpp): the mean over wavelengths of 1{λ_i ∈ bin} V_i / pdf_i,
   // divided by the bin width.
   const int bins = settings_.spectral_bins;
-  int bin[kNumWavelengths] = {-1, -1, -1, -1};
-  float value[kNumWavelengths] = {};
-  if (bins > 0) {
+  if (bins > 0 && out.valid) {
     const float inv_bin_width_nm = float(bins) / (kLambdaMaxNm - kLambdaMinNm);
     for (int i = 0; i < kNumWavelengths; ++i) {
       const float pdf = splat.w.pdf(i), lambda = splat.w.lambda_nm(i);
       if (!(pdf > 0) || lambda < kLambdaMinNm || lambda > kLambdaMaxNm) continue;
-      bin[i] = std::min(int((lambda - kLambdaMinNm) * inv_bin_width_nm), bins - 1);
-      value[i] = splat.value[i] / pdf * (inv_bin_width_nm / kNumWavelengths);
-      if (!std::isfinite(value[i])) {
-        ++invalid_samples_;
-        return;
-      }
+      out.bin[i] = int16_t(std::min(int((lambda - kLambdaMinNm) * inv_bin_width_nm), bins - 1));
+      out.value[i] = splat.value[i] / pdf * (inv_bin_width_nm / kNumWavelengths);
+      out.valid &= std::isfinite(out.value[i]);
     }
   }
+  return out;
+}
+
+void SplatFilm::add(const PreparedSplat& s) {
+  if (!s.valid) {
+    ++invalid_samples_;
+    return;
+  }
   const PixelFilter& f = settings_.filter;
-  const Vec2 pos = splat.film_pos;
+  const Vec2 pos = s.film_pos;
   if (f.type == FilterType::Box && f.radius == 0.5f) {
     const int x = int(std::floor(pos.x)), y = int(std::floor(pos.y));
-    if (x >= 0 && x < settings_.width && y >= 0 && y < settings_.height)
-      add_to_pixel(x, y, inv_filter_integral_, xyz, bin, value);
+    if (x >= 0 && x < settings_.width && y >= 0 && y < settings_.height) add_to_pixel(x, y, inv_filter_integral_, s);
     return;
   }
   // Pixel centres c = i + ½ within the support.
@@ -81,7 +83,7 @@ void SplatFilm::add(const Splat& splat) {
   for (int y = y0; y <= y1; ++y)
     for (int x = x0; x <= x1; ++x) {
       const float h = f.eval(float(x) + 0.5f - pos.x, float(y) + 0.5f - pos.y);
-      if (h != 0.0f) add_to_pixel(x, y, h * inv_filter_integral_, xyz, bin, value);
+      if (h != 0.0f) add_to_pixel(x, y, h * inv_filter_integral_, s);
     }
 }
 

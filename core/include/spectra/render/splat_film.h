@@ -26,13 +26,25 @@ struct Splat {
   SampledWavelengths w;
 };
 
+// A splat with its colour computed (SplatFilm::prepare), ready to be added: rendering threads
+// prepare their splats, and only the additions run in order.
+struct PreparedSplat {
+  Vec2 film_pos;
+  Vec3 xyz;
+  float value[kNumWavelengths];  // per spectral bin, see film.cpp
+  int16_t bin[kNumWavelengths];  // −1: none
+  bool valid;                    // false: NaN or infinite somewhere; counted, never added
+};
+
 class SplatFilm {
  public:
   // Throws std::invalid_argument for settings that Film refuses.
   explicit SplatFilm(const FilmSettings& settings);
   const FilmSettings& settings() const { return settings_; }
 
-  void add(const Splat& splat);  // not thread-safe
+  PreparedSplat prepare(const Splat& splat) const;  // thread-safe
+  void add(const PreparedSplat& splat);             // not thread-safe
+  void add(const Splat& splat) { add(prepare(splat)); }
   int64_t invalid_samples() const { return invalid_samples_; }
 
   // Linear sRGB (Rec. 709, D65 white) of the sums times `scale`.
@@ -41,7 +53,7 @@ class SplatFilm {
   std::vector<float> develop_spectral(double scale) const;
 
  private:
-  void add_to_pixel(int x, int y, double weight, Vec3 xyz, const int* bin, const float* value);
+  void add_to_pixel(int x, int y, double weight, const PreparedSplat& s);
 
   FilmSettings settings_;
   double inv_filter_integral_;  // 1 / ∫h over the plane, pixels⁻²

@@ -42,7 +42,7 @@ ParticleRunStats run_particle_blocks(uint64_t particles, uint64_t per_pass, int 
   std::atomic<int> blocks_done{0};
   std::atomic<uint64_t> rays{0}, terminated{0}, traced{0};
   const auto start = std::chrono::steady_clock::now();
-  std::vector<std::vector<Splat>> lists(kBlocksPerRound);
+  std::vector<std::vector<PreparedSplat>> lists(kBlocksPerRound);
   std::vector<char> done(kBlocksPerRound);
 
   auto run = [&] {
@@ -70,7 +70,7 @@ ParticleRunStats run_particle_blocks(uint64_t particles, uint64_t per_pass, int 
         });
         for (uint64_t b = 0; b < count; ++b)
           if (done[b])
-            for (const Splat& s : lists[b]) film.add(s);
+            for (const PreparedSplat& s : lists[b]) film.add(s);
         if (cancel && cancel->cancelled()) return;
       }
     }

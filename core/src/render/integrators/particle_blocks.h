@@ -18,8 +18,8 @@ namespace spectra {
 // small image.
 constexpr uint64_t kParticlesPerBlock = 1024;
 
-// Traces light paths [first, last), appending their splats.
-using ParticleBlock = std::function<void(uint64_t first, uint64_t last, std::vector<Splat>& splats, PathStats& stats)>;
+// Traces light paths [first, last), appending their splats (prepared with the film's prepare()).
+using ParticleBlock = std::function<void(uint64_t first, uint64_t last, std::vector<PreparedSplat>& splats, PathStats& stats)>;
 
 struct ParticleRunStats {
   RenderStats render;      // samples: light paths traced; tiles: blocks

@@ -61,6 +61,12 @@ BoundingSphere bounding_sphere(const RenderScene& scene) {
   return sphere;
 }
 
+// Where a block of light paths puts its splats, prepared by the film they are for.
+struct Splats {
+  const SplatFilm& film;
+  std::vector<PreparedSplat>& list;
+};
+
 // What a light path carries from vertex to vertex.
 struct Particle {
   Ray ray;
@@ -105,7 +111,8 @@ class ParticleTracer final : public Integrator {
     SplatFilm film(scene.film);
     const ParticleRunStats run = run_particle_blocks(
         scene.emitters().empty() ? 0 : particles, per_pass, settings.threads, film,
-        [&](uint64_t first, uint64_t last, std::vector<Splat>& splats, PathStats& stats) {
+        [&](uint64_t first, uint64_t last, std::vector<PreparedSplat>& list, PathStats& stats) {
+          Splats splats{film, list};
           const std::unique_ptr<Sampler> sampler = prototype->clone();
           for (uint64_t i = first; i < last; ++i) {
             const ParticleSamplerKey key = particle_sampler_key(i, width, height);
@@ -129,18 +136,18 @@ class ParticleTracer final : public Integrator {
   // value is worth a ray and the ray is clear. A value that is not finite is kept for the film
   // to count and drop.
   static void splat_if_visible(const RenderScene& scene, const Ray& shadow, const CameraConnection& c,
-                               const SampledSpectrum& value, const SampledWavelengths& w, std::vector<Splat>& splats,
+                               const SampledSpectrum& value, const SampledWavelengths& w, Splats& splats,
                                PathStats& stats) {
     if (value.is_finite() && value.is_black()) return;
     if (value.is_finite()) {
       ++stats.rays;
       if (scene.occluded(shadow)) return;
     }
-    splats.push_back({c.film_pos, value, w});
+    splats.list.push_back(splats.film.prepare({c.film_pos, value, w}));
   }
 
   // One light path: its emitter vertex, then the vertices it finds.
-  void trace(const RenderScene& scene, const BoundingSphere& sphere, Sampler& sampler, std::vector<Splat>& splats,
+  void trace(const RenderScene& scene, const BoundingSphere& sphere, Sampler& sampler, Splats& splats,
              PathStats& stats) const {
     SampledWavelengths w = SampledWavelengths::sample(sampler.get_1d());
     const auto& emitters = scene.emitters();
@@ -207,7 +214,7 @@ class ParticleTracer final : public Integrator {
 
   // The light path so far, ending at `si` and turned towards the camera.
   void connect_vertex(const RenderScene& scene, const SurfaceInteraction& si, const Bsdf& bsdf, const Particle& p,
-                      Vec3 wo_world, Vec3 wo, const SampledWavelengths& w, std::vector<Splat>& splats,
+                      Vec3 wo_world, Vec3 wo, const SampledWavelengths& w, Splats& splats,
                       PathStats& stats) const {
     if (p.segments + 1 > max_depth_) return;
     const std::optional<CameraConnection> c = scene.camera->connect(si.p);
@@ -223,7 +230,7 @@ class ParticleTracer final : public Integrator {
 
   // The emitter seen directly: the light path of one segment.
   void connect_emitter(const RenderScene& scene, const Emitter& emitter, const std::optional<EmittedRay>& e,
-                       Vec2 u_visible, float choice_pdf, const SampledWavelengths& w, std::vector<Splat>& splats,
+                       Vec2 u_visible, float choice_pdf, const SampledWavelengths& w, Splats& splats,
                        PathStats& stats) const {
     const PerspectiveCamera& camera = *scene.camera;
     if (emitter.is_environment()) {
