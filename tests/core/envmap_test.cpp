@@ -227,14 +227,16 @@ Vec3 irradiance(const BitmapData& m, const Transform& to_world, Vec3 n, bool fli
 
 // A large diffuse plane (normal +y) seen from above by a 16 × 16 camera at 256 spp, under the
 // map `file` rotated by `rotate_x_degrees` about x; plus optional extra XML (an area light).
-std::string plane_scene(const std::string& env_xml, const std::string& extra = "") {
-  return R"(<scene version="3.0.0"><integrator type="path"><integer name="max_depth" value="2"/></integrator>
+// `integrator` names the integrator and `plane_scale` the plane's half-width.
+std::string plane_scene(const std::string& env_xml, const std::string& extra = "", const std::string& integrator = "path",
+                        const std::string& plane_scale = "20") {
+  return R"(<scene version="3.0.0"><integrator type=")" + integrator + R"("><integer name="max_depth" value="2"/></integrator>
     <sensor type="perspective"><float name="fov" value="20"/>
       <transform name="to_world"><lookat origin="0.3, 4, 1" target="0, 0, 0" up="0, 1, 0"/></transform>
       <sampler type="independent"><integer name="sample_count" value="256"/></sampler>
       <film type="hdrfilm"><integer name="width" value="16"/><integer name="height" value="16"/><rfilter type="box"/></film>
     </sensor>)" + env_xml + extra + R"(
-    <shape type="rectangle"><transform name="to_world"><scale value="20"/><rotate x="1" angle="-90"/></transform>
+    <shape type="rectangle"><transform name="to_world"><scale value=")" + plane_scale + R"("/><rotate x="1" angle="-90"/></transform>
       <bsdf type="diffuse"><float name="reflectance" value="0.6"/></bsdf></shape></scene>)";
 }
 
@@ -262,6 +264,30 @@ TEST(Envmap, DiffusePlaneMatchesTheIntegratedIrradiance) {
     // Control: the wrong orientation is far off, so the agreement above means something.
     EXPECT_GT(std::fabs(flipped[c] - expected[c]), 0.15 * expected[c]) << c;
   }
+  EXPECT_EQ(r.stats.invalid_samples, 0);
+}
+
+RenderSettings spp_1024() {
+  RenderSettings s;
+  s.spp = 1024;  // the mean's noise is ~0.7% (a busy map: the light paths' weights vary)
+  return s;
+}
+
+TEST(Envmap, ParticlesFromTheMapGiveTheIntegratedIrradianceToo) {
+  // The particle tracer launches its light paths by the map's importance sampling from the scene's
+  // bounding disk (emitted_ray.h): the plane must show the same ρ E / π. A plane of half-width 1
+  // fills the view, so that most light paths that meet it land in the image.
+  const BitmapData m = busy_map(32, 16);
+  write_map("busy.exr", m);
+  const std::string env = R"(<emitter type="envmap"><string name="filename" value="busy.exr"/>
+      <transform name="to_world"><rotate x="1" angle="30"/></transform></emitter>)";
+  const RenderResult r =
+      render(*build_scene(parse_scene_description(plane_scene(env, "", "ptracer", "1"), scene_path())), spp_1024());
+  const Vec3 got = mean_rgb(r);
+  const Vec3 expected = irradiance(m, Transform::rotate({1, 0, 0}, 30), {0, 1, 0}) * float(0.6 / kPiD);
+  std::cout << "ptracer plane: rendered " << got.x << ", " << got.y << ", " << got.z << "; quadrature " << expected.x
+            << ", " << expected.y << ", " << expected.z << "\n";
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(got[c], expected[c], 0.03 * expected[c]) << c;
   EXPECT_EQ(r.stats.invalid_samples, 0);
 }
 
