@@ -137,11 +137,12 @@ TEST(PtracerClosedForm, PointLightOverDiffusePlane) {
 // A camera and a diffuse floor inside a glass sphere (n = 1.5, not dispersive, radius 2.5) under
 // a uniform sky. Radiance inside glass is η² times the outside's (less Fresnel), which the path integrator
 // gets from the BSDF's 1/η² on leaving; the particle tracer gets it only with the adjoint's η².
-std::string floor_in_glass(const std::string& integrator, int spp) {
+std::string floor_in_glass(const std::string& integrator, int spp,
+                           const std::string& ior_xml = R"(<float name="int_ior" value="1.5"/>)") {
   return R"(<scene version="3.0.0">)" + integrator + camera_16px("60", "0, 1, 0", "0, -1, 0", "0, 0, 1", spp) +
          R"(<emitter type="constant"><spectrum name="radiance" value="1"/></emitter>
       <shape type="sphere"><float name="radius" value="2.5"/>
-        <bsdf type="dielectric"><float name="int_ior" value="1.5"/></bsdf></shape>
+        <bsdf type="dielectric">)" + ior_xml + R"(</bsdf></shape>
       <shape type="rectangle"><transform name="to_world"><scale value="1.5"/><rotate x="1" angle="-90"/>
         <translate y="-1"/></transform>
         <bsdf type="diffuse"><spectrum name="reflectance" value="0.8"/></bsdf></shape></scene>)";
@@ -158,6 +159,24 @@ TEST(PtracerRefraction, FloorInsideGlassAgreesWithPath) {
   EXPECT_NEAR(particles / path, 1.0, 0.03);
   // The control: the particle tracer without the adjoint's η² (1/η² of the image) fails it.
   EXPECT_GT(std::fabs(particles / 2.25 / path - 1.0), 0.03);
+}
+
+TEST(PtracerRefraction, DispersiveGlassTerminatesTheSecondaryWavelengthsAndAgreesWithPath) {
+  // SF11 flint: every light path that reaches the floor has crossed the dispersive surface, so
+  // each keeps its hero wavelength alone (its pdf over N), as the path integrator's do.
+  const std::string kSf11 = R"(<string name="int_ior" value="glass:sf11"/>)";
+  const RenderResult path = test::render_xml(floor_in_glass(R"(<integrator type="path"/>)", 256, kSf11));
+  const RenderResult particles = test::render_xml(floor_in_glass(R"(<integrator type="ptracer"/>)", 1024, kSf11));
+  // The sphere's bounding box has a bounding sphere of radius 2.5·√3: (1/√3)² of the light paths
+  // from its disk meet the glass.
+  EXPECT_GT(particles.stats.secondary_terminated, particles.stats.samples / 4);
+  EXPECT_EQ(path.stats.invalid_samples, 0);
+  EXPECT_EQ(particles.stats.invalid_samples, 0);
+  const Vec3 mp = path.image.mean(), mt = particles.image.mean();
+  std::printf("floor in SF11: path (%.4f, %.4f, %.4f), ptracer (%.4f, %.4f, %.4f)\n", mp.x, mp.y, mp.z, mt.x, mt.y,
+              mt.z);
+  // One wavelength a path instead of four: the noise is about twice the non-dispersive case's.
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(mt[c] / mp[c], 1.0, 0.05) << "channel " << c;
 }
 
 // ------------------------------------------------------------------------------ determinism

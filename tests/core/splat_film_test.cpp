@@ -52,6 +52,21 @@ TEST(SplatFilm, BoxSplatLandsInItsPixelScaled) {
   EXPECT_NEAR(image_luminance_sum(image), y, 1e-6);
 }
 
+TEST(SplatFilm, SpectralBinsHoldEachWavelengthsValueOverItsPdfAndTheBinWidth) {
+  FilmSettings settings = settings_with(PixelFilter::box());
+  settings.spectral_bins = 47;  // 10 nm bins
+  SplatFilm film(settings);
+  const Splat s = unit_splat(Vec2(4.5f, 2.5f));
+  film.add(s);
+  const std::vector<float> bins = film.develop_spectral(1.0);
+  ASSERT_EQ(bins.size(), size_t(32 * 24 * 47));
+  const float* pixel = &bins[(2 * 32 + 4) * 47];
+  std::vector<double> expected(47, 0.0);
+  for (int i = 0; i < kNumWavelengths; ++i)
+    expected[int((s.w.lambda_nm(i) - 360.0f) / 10.0f)] += 1.0 / s.w.pdf(i) / 10.0 / kNumWavelengths;
+  for (int b = 0; b < 47; ++b) EXPECT_NEAR(pixel[b], expected[b], 1e-6 * (1 + expected[b])) << b;
+}
+
 TEST(SplatFilm, NotFiniteSplatsAreCountedAndDropped) {
   SplatFilm film(settings_with(PixelFilter::tent()));
   Splat nan = unit_splat(Vec2(5, 5)), inf = unit_splat(Vec2(6, 6));

@@ -34,13 +34,9 @@ class ConstantEmitter final : public Emitter {
 
   bool emits_particles() const override { return true; }
 
-  // The direction as next-event estimation samples it from the scene's centre (its density does
-  // not depend on the reference point), then a point on the scene's bounding disk.
   std::optional<EmittedRay> sample_emission(Vec2 u_pos, Vec2 u_dir, const SampledWavelengths& w,
                                             const BoundingSphere& scene) const override {
-    const std::optional<EmitterSample> toward = sample(scene.center, u_dir, w);
-    if (!toward) return std::nullopt;
-    return emit_from_environment(*toward, u_pos, scene);
+    return emit_from_environment(sample(scene.center, u_dir, w), u_pos, scene);
   }
 
   std::optional<SampledSpectrum> uniform_radiance(const SampledWavelengths& w) const override {

@@ -5,9 +5,10 @@
 
 namespace spectra {
 
-std::optional<EmittedRay> emit_from_environment(const EmitterSample& toward_light, Vec2 u_disk,
+std::optional<EmittedRay> emit_from_environment(const std::optional<EmitterSample>& sampled, Vec2 u_disk,
                                                 const BoundingSphere& scene) {
-  if (!(toward_light.pdf > 0) || !(scene.radius > 0)) return std::nullopt;
+  if (!sampled || !(sampled->pdf > 0) || !(scene.radius > 0)) return std::nullopt;
+  const EmitterSample& toward_light = *sampled;
   // A disk of the sphere's radius, centred on the sphere's tangent plane on the light's side,
   // covers every ray of direction −wi that can meet the scene (pbrt-v4 §12.5.1).
   const Frame frame(toward_light.wi);

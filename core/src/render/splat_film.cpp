@@ -25,7 +25,7 @@ SplatFilm::SplatFilm(const FilmSettings& settings) : settings_(settings) {
   inv_filter_integral_ = 1.0 / filter_integral(settings.filter);
   const size_t pixels = size_t(settings.width) * size_t(settings.height);
   xyz_.assign(3 * pixels, 0.0);
-  if (settings.spectral_bins > 0) spectral_.assign(pixels * size_t(settings.spectral_bins), 0.0);
+  if (settings.spectral_bins > 0) spectral_.assign(pixels * size_t(settings.spectral_bins), 0.0f);
 }
 
 void SplatFilm::add_to_pixel(int x, int y, double weight, const PreparedSplat& s) {
@@ -35,9 +35,9 @@ void SplatFilm::add_to_pixel(int x, int y, double weight, const PreparedSplat& s
   p[1] += weight * s.xyz.y;
   p[2] += weight * s.xyz.z;
   if (spectral_.empty()) return;
-  double* bins = &spectral_[pixel * size_t(settings_.spectral_bins)];
+  float* bins = &spectral_[pixel * size_t(settings_.spectral_bins)];
   for (int i = 0; i < kNumWavelengths; ++i)
-    if (s.bin[i] >= 0) bins[s.bin[i]] += weight * s.value[i];
+    if (s.bin[i] >= 0) bins[s.bin[i]] += float(weight) * s.value[i];
 }
 
 PreparedSplat SplatFilm::prepare(const Splat& splat) const {

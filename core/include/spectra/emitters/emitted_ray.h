@@ -32,10 +32,12 @@ struct EmittedRay {
   bool delta_position = false;
 };
 
-// The particle of an environment emitter whose direction towards the light was sampled as
-// `toward_light` (its wi, pdf and radiance), from `scene`'s bounding disk at u_disk. None when the
-// scene has no extent or the direction's pdf is 0.
-std::optional<EmittedRay> emit_from_environment(const EmitterSample& toward_light, Vec2 u_disk,
+// The particle of an environment emitter whose direction towards the light was drawn by its own
+// light sampling from the scene's centre (the density of a distant light's directions does not
+// depend on the reference point) as `toward_light` (its wi, pdf and radiance), launched from
+// `scene`'s bounding disk at u_disk. None when there is no such direction, the scene has no
+// extent or the direction's pdf is 0.
+std::optional<EmittedRay> emit_from_environment(const std::optional<EmitterSample>& toward_light, Vec2 u_disk,
                                                 const BoundingSphere& scene);
 
 }  // namespace spectra

@@ -76,6 +76,8 @@ std::unique_ptr<Integrator> make_direct_integrator(int emitter_samples, int bsdf
 // | rr_depth  | integer | 5       | path length from which Russian roulette may end paths        |
 // | hide_emitters | boolean | false | emitters seen directly by the camera appear black          |
 // | samples_per_pass | integer | -1 | light paths per pixel in each pass; -1: one pass          |
+//
+//   <integrator type="ptracer"><integer name="max_depth" value="8"/></integrator>
 std::unique_ptr<Integrator> make_ptracer_integrator(int max_depth, int rr_depth, bool hide_emitters,
                                                     int samples_per_pass);
 

@@ -3,8 +3,8 @@
 // tracer's), where Film (film.h) keeps per-pixel weighted means of camera samples. A splat of
 // value V at film position x adds V·h(c − x) / ∫h to the pixel of centre c, h being the film's
 // pixel filter, so that each splat keeps its energy whatever the filter; develop() multiplies the
-// sums by `scale` (for a particle tracer, pixels / light paths). Sums are in double, in the order
-// the splats are added: a renderer that adds them in an order fixed by its paths (not by its
+// sums by `scale` (for a particle tracer, pixels / light paths). XYZ sums are in double (the
+// spectral bins in float, as Film's), in the order the splats are added: a renderer that adds them in an order fixed by its paths (not by its
 // threads) gets the same image for any thread count.
 //
 // Splats whose value is NaN or infinite never reach a pixel: they are dropped and counted.
@@ -58,7 +58,7 @@ class SplatFilm {
   FilmSettings settings_;
   double inv_filter_integral_;  // 1 / ∫h over the plane, pixels⁻²
   std::vector<double> xyz_;     // 3 per pixel
-  std::vector<double> spectral_;
+  std::vector<float> spectral_;  // float, as Film's, to bound memory (up to 470 bins a pixel)
   int64_t invalid_samples_ = 0;
 };
 

@@ -3,6 +3,7 @@
 #include <limits>
 #include <string>
 
+#include "render/integrators/depth_parameters.h"
 #include "render/integrators/light_sampling.h"
 #include "render/integrators/packet_paths.h"
 #include "render/integrators/path_terms.h"
@@ -239,17 +240,8 @@ Plugin<IntegratorFactory> path_integrator_plugin() {
   return {"path",
           [](const SceneNode& node) {
             const bool hide = node.get_bool("hide_emitters", false);
-            const int64_t max_depth = node.get_int("max_depth", -1);
-            const int64_t rr_depth = node.get_int("rr_depth", 5);
-            // The integrator counts in int; a larger value is refused rather than silently changed.
-            constexpr int64_t kMaxDepth = std::numeric_limits<int>::max();
-            if (max_depth < -1 || max_depth == 0 || max_depth > kMaxDepth)
-              node.fail("max_depth", "must be -1 (unlimited) or lie in [1, " + std::to_string(kMaxDepth) + "], got " +
-                                         std::to_string(max_depth));
-            if (rr_depth < 1 || rr_depth > kMaxDepth)
-              node.fail("rr_depth",
-                        "must lie in [1, " + std::to_string(kMaxDepth) + "], got " + std::to_string(rr_depth));
-            return make_path_integrator(int(max_depth), int(rr_depth), hide);
+            const DepthParameters depth = read_depth_parameters(node);
+            return make_path_integrator(depth.max_depth, depth.rr_depth, hide);
           },
           "Unidirectional path tracing with next-event estimation and MIS (power heuristic), Mitsuba 3's semantics.",
           {{"max_depth", "integer", "-1", "longest path in segments, the camera ray included; -1: no limit"},

@@ -34,6 +34,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "render/integrators/depth_parameters.h"
 #include "render/integrators/particle_blocks.h"
 #include "render/integrators/path_terms.h"
 #include "spectra/render/integrator.h"
@@ -273,19 +274,13 @@ Plugin<IntegratorFactory> ptracer_integrator_plugin() {
   return {"ptracer",
           [](const SceneNode& node) {
             const bool hide = node.get_bool("hide_emitters", false);
-            const int64_t max_depth = node.get_int("max_depth", -1);
-            const int64_t rr_depth = node.get_int("rr_depth", 5);
+            const DepthParameters depth = read_depth_parameters(node);
             const int64_t per_pass = node.get_int("samples_per_pass", -1);
             constexpr int64_t kMax = std::numeric_limits<int>::max();
-            if (max_depth < -1 || max_depth == 0 || max_depth > kMax)
-              node.fail("max_depth", "must be -1 (unlimited) or lie in [1, " + std::to_string(kMax) + "], got " +
-                                         std::to_string(max_depth));
-            if (rr_depth < 1 || rr_depth > kMax)
-              node.fail("rr_depth", "must lie in [1, " + std::to_string(kMax) + "], got " + std::to_string(rr_depth));
             if (per_pass < -1 || per_pass == 0 || per_pass > kMax)
               node.fail("samples_per_pass", "must be -1 (one pass) or lie in [1, " + std::to_string(kMax) +
                                                 "], got " + std::to_string(per_pass));
-            return make_ptracer_integrator(int(max_depth), int(rr_depth), hide, int(per_pass));
+            return make_ptracer_integrator(depth.max_depth, depth.rr_depth, hide, int(per_pass));
           },
           "Particle tracing from the emitters, each vertex joined to the camera (Mitsuba 3's ptracer): caustics on "
           "diffuse surfaces.",
