@@ -297,23 +297,30 @@ void Film::add_shared(const Film& shared) {
   shared_ = &shared;
 }
 
-RgbImage Film::develop() const {
-  const Sums sums = reduce(false);
+RgbImage develop_xyz(int width, int height, const std::function<std::optional<Vec3>(size_t pixel)>& xyz_of) {
   RgbImage image;
-  image.width = settings_.width;
-  image.height = settings_.height;
-  const size_t pixels = size_t(image.width) * size_t(image.height);
+  image.width = width;
+  image.height = height;
+  const size_t pixels = size_t(width) * size_t(height);
   image.pixels.assign(3 * pixels, 0.0f);
   for (size_t i = 0; i < pixels; ++i) {
-    const double* p = &sums.xyzw[4 * i];
-    if (!(p[3] > 0.0)) continue;  // no sample reached this pixel
-    const Vec3 xyz(float(p[0] / p[3]), float(p[1] / p[3]), float(p[2] / p[3]));
-    const Vec3 rgb = cie::xyz_to_linear_srgb(xyz);
+    const std::optional<Vec3> xyz = xyz_of(i);
+    if (!xyz) continue;
+    const Vec3 rgb = cie::xyz_to_linear_srgb(*xyz);
     image.pixels[3 * i + 0] = rgb.x;
     image.pixels[3 * i + 1] = rgb.y;
     image.pixels[3 * i + 2] = rgb.z;
   }
   return image;
+}
+
+RgbImage Film::develop() const {
+  const Sums sums = reduce(false);
+  return develop_xyz(settings_.width, settings_.height, [&](size_t i) -> std::optional<Vec3> {
+    const double* p = &sums.xyzw[4 * i];
+    if (!(p[3] > 0.0)) return std::nullopt;  // no sample reached this pixel
+    return Vec3(float(p[0] / p[3]), float(p[1] / p[3]), float(p[2] / p[3]));
+  });
 }
 
 std::vector<float> Film::develop_spectral() const {

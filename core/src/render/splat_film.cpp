@@ -88,19 +88,10 @@ void SplatFilm::add(const PreparedSplat& s) {
 }
 
 RgbImage SplatFilm::develop(double scale) const {
-  RgbImage image;
-  image.width = settings_.width;
-  image.height = settings_.height;
-  const size_t pixels = size_t(image.width) * size_t(image.height);
-  image.pixels.assign(3 * pixels, 0.0f);
-  for (size_t i = 0; i < pixels; ++i) {
+  return develop_xyz(settings_.width, settings_.height, [&](size_t i) -> std::optional<Vec3> {
     const double* p = &xyz_[3 * i];
-    const Vec3 rgb = cie::xyz_to_linear_srgb(Vec3(float(p[0] * scale), float(p[1] * scale), float(p[2] * scale)));
-    image.pixels[3 * i + 0] = rgb.x;
-    image.pixels[3 * i + 1] = rgb.y;
-    image.pixels[3 * i + 2] = rgb.z;
-  }
-  return image;
+    return Vec3(float(p[0] * scale), float(p[1] * scale), float(p[2] * scale));
+  });
 }
 
 std::vector<float> SplatFilm::develop_spectral(double scale) const {

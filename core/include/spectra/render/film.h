@@ -8,9 +8,11 @@
 // Samples whose radiance is NaN or infinite never reach a pixel: they are dropped and counted.
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -143,6 +145,10 @@ class Film {
   void fold_tiles(Sums& sums, int bins) const;
   const Film* shared_ = nullptr;
 };
+
+// The image whose pixel i has the CIE XYZ xyz_of(i), in linear sRGB (Rec. 709, D65 white); a
+// pixel for which xyz_of gives nothing stays black.
+RgbImage develop_xyz(int width, int height, const std::function<std::optional<Vec3>(size_t pixel)>& xyz_of);
 
 // Spectral EXR in the layout of Fichet et al. 2021 ("An OpenEXR Layout for Spectral Images"):
 // channels "S0.<λ>nm" with a comma as the decimal point (e.g. "S0.512,5nm"), attributes
