@@ -55,6 +55,23 @@ TEST(Cli, RendersCornellBoxWithSummaryAndFiles) {
   EXPECT_NE(attributes.at("spectra").find("\"spp\":2"), std::string::npos) << attributes.at("spectra");
 }
 
+TEST(Cli, IntegratorIsChosenWithDefineWhereTheSceneSaysDollarIntegrator) {
+  // scenes/glass_sphere_caustic.xml writes <integrator type="$integrator">, default ptracer.
+  for (const std::string integrator : {"ptracer", "path"}) {
+    const std::string out = temp_dir() + "/caustic_" + integrator + ".exr";
+    const CliRun r = run("info " + kScenes + "/glass_sphere_caustic.xml -D integrator=" + integrator);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("integrator: " + integrator + "(max_depth=8"), std::string::npos) << r.output;
+    const CliRun render = run("render " + kScenes + "/glass_sphere_caustic.xml -D integrator=" + integrator +
+                              " --spp 1 -o " + out);
+    ASSERT_EQ(render.exit_code, 0) << render.output;
+    EXPECT_NE(render.output.find("0 NaN/Inf samples"), std::string::npos) << render.output;
+  }
+  const CliRun bad = run("info " + kScenes + "/glass_sphere_caustic.xml -D integrator=bdpt");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.output.find("bdpt"), std::string::npos) << bad.output;
+}
+
 TEST(Cli, MissingSceneExitsTwoNamingTheFile) {
   const CliRun r = run("render /nonexistent/scene.xml -o /tmp/x.exr");
   EXPECT_EQ(r.exit_code, 2);
