@@ -79,6 +79,29 @@ TEST(PtracerFurnace, HiddenEmittersLeaveOnlyTheScatteredLight) {
   EXPECT_NEAR(mean_luminance(r.image), 1.0, 0.03);
 }
 
+TEST(PtracerFurnace, SpectralBinsAndTheSobolSamplerSeeTheSameRadiance) {
+  // The enclosure's radiance is 2 at every wavelength, so every spectral bin's mean over the
+  // image is 2 too (each bin sees a quarter of the light paths' wavelengths, hence 5%); the Sobol
+  // sampler, keyed by the light paths' numbers as camera samples are, gives the same luminance.
+  std::string xml = enclosure(R"(<integrator type="ptracer"/>)", 0.5, 512);
+  const auto replace = [&](const std::string& from, const std::string& to) {
+    const size_t at = xml.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    xml.replace(at, from.size(), to);
+  };
+  replace(R"(<sampler type="independent">)", R"(<sampler type="sobol">)");
+  replace(R"(<rfilter type="box"/>)", R"(<rfilter type="box"/><integer name="spectral_bins" value="4"/>)");
+  const RenderResult r = test::render_xml(xml);
+  EXPECT_NEAR(mean_luminance(r.image), 2.0, 0.03 * 2.0);
+  ASSERT_EQ(r.spectral.size(), size_t(16 * 16 * 4));
+  for (int b = 0; b < 4; ++b) {
+    double sum = 0;
+    for (int i = 0; i < 16 * 16; ++i) sum += r.spectral[size_t(i) * 4 + b];
+    std::printf("bin %d: %.4f\n", b, sum / 256);
+    EXPECT_NEAR(sum / 256, 2.0, 0.05 * 2.0) << "bin " << b;
+  }
+}
+
 TEST(PtracerFurnace, ConvexDiffuseSphereUnderUniformSkyShowsRhoTimesSky) {
   // A convex sphere sees only the sky, so it shows ρ·L_sky. At distance 8 a sphere of radius 0.3
   // spans 2.15°, more than the 3° view's corners: every pixel is sphere.
