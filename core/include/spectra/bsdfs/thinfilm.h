@@ -6,7 +6,8 @@
 // They replace the base's bare Fresnel term (fresnel_term.h); the base keeps its directions.
 //
 // Base (exactly one of the two):
-//  - a nested `dielectric`, `conductor`, `roughdielectric` or `roughconductor`: the film lies on
+//  - a nested `dielectric`, `conductor`, `roughdielectric`, `roughconductor` or `principled`
+//    (principled.h says which of its lobes the film changes): the film lies on
 //    its surface, between ext_ior and the base's int_ior (or eta + ik). The base must not set its
 //    own ext_ior. A dielectric base is two-sided: light from inside the substrate sees the film in
 //    reverse order (substrate | film | ext). A conductor base is one-sided. On a rough base the

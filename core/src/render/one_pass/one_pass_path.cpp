@@ -126,8 +126,7 @@ class OnePassPathIntegrator final : public OnePassIntegrator {
     thread_local std::vector<SampledWavelengths> sample_w;
     samples.resize(size_t(n));
     sample_w.resize(size_t(n));
-    points.bsdf(0, shape).sample_for_each(points.bsdfs(shape), n, si, wi, delta_lobe_u(lobe), u_dir, w,
-                                          samples.data(), sample_w.data());
+    points.bsdf_points(shape).sample(si, wi, delta_lobe_u(lobe), u_dir, w, samples.data(), sample_w.data());
     std::optional<BsdfSample> first;
     SampledWavelengths first_w = w;
     double probability = 0;
@@ -162,7 +161,7 @@ class OnePassPathIntegrator final : public OnePassIntegrator {
     thread_local PathBuffers branch_buffers;
     if (varies) {
       lobes.resize(size_t(n));
-      bsdf.sample_delta_lobes_for_each(points.bsdfs(shape), n, si, wi, u_dir, w, lobes.data());
+      points.bsdf_points(shape).sample_delta_lobes(si, wi, u_dir, w, lobes.data());
     } else {
       lobes.assign(1, bsdf.sample_delta_lobes(si, wi, u_dir, w));
     }
@@ -174,13 +173,16 @@ class OnePassPathIntegrator final : public OnePassIntegrator {
       if (varies) weight.per_point.assign(size_t(n), SampledSpectrum(0.0f));
       const BsdfSample* bs = nullptr;
       const SampledWavelengths* bw = nullptr;
+      // The branch's lobe read in place (not through branches_of, whose array on the stack cost
+      // a store-to-load round trip per point in this loop).
+      const unsigned lobe_bit = b == 0 ? kBsdfDeltaReflection : kBsdfDeltaTransmission;
       for (size_t k = 0; k < lobes.size(); ++k) {
-        const DeltaBranch lobe = branches_of(lobes[k])[size_t(b)];
-        if (!lobe.sample || lobe.sample->lobe != lobe.lobe || !(lobe.sample->pdf > 0)) continue;
-        const SampledSpectrum value = lobe.sample->weight * lobe.sample->pdf;
+        const std::optional<BsdfSample>& sample = b == 0 ? lobes[k].reflection : lobes[k].transmission;
+        if (!sample || sample->lobe != lobe_bit || !(sample->pdf > 0)) continue;
+        const SampledSpectrum value = sample->weight * sample->pdf;
         if (varies) weight.per_point[k] = value;
         else weight.common = value;
-        if (!bs) bs = &*lobe.sample, bw = &lobe.w;
+        if (!bs) bs = &*sample, bw = b == 0 ? &lobes[k].reflection_w : &lobes[k].transmission_w;
       }
       if (!bs) continue;
       SampledWavelengths wb = *bw;
@@ -465,7 +467,6 @@ class OnePassPathIntegrator final : public OnePassIntegrator {
     // integrator does (eval_and_sample evaluates before it samples).
     light_f.varies = true;
     light_f.per_point.assign(size_t(n), SampledSpectrum(0.0f));
-    const Bsdf& reference = points.bsdf(0, shape);
     // Per thread, reused from vertex to vertex; summed in the order of the points.
     thread_local std::vector<float> pdfs;
     pdfs.resize(size_t(n));
@@ -475,7 +476,7 @@ class OnePassPathIntegrator final : public OnePassIntegrator {
       return float(pdf_sum / n);
     };
     if (wo_light) {
-      reference.eval_pdf_for_each(points.bsdfs(shape), n, si, wi, *wo_light, w, light_f.per_point.data(), pdfs.data());
+      points.bsdf_points(shape).eval_pdf(si, wi, *wo_light, w, light_f.per_point.data(), pdfs.data());
       *pdf_light = mean_pdf();
     }
     w = wj;
@@ -491,7 +492,7 @@ class OnePassPathIntegrator final : public OnePassIntegrator {
       return bs;
     }
     weight.per_point.assign(size_t(n), SampledSpectrum(0.0f));
-    reference.eval_pdf_for_each(points.bsdfs(shape), n, si, wi, bs->wo, w, weight.per_point.data(), pdfs.data());
+    points.bsdf_points(shape).eval_pdf(si, wi, bs->wo, w, weight.per_point.data(), pdfs.data());
     const float pdf = mean_pdf();
     if (!(pdf > 0)) return std::nullopt;
     for (SampledSpectrum& v : weight.per_point) v *= 1.0f / pdf;
