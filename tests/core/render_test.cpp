@@ -120,6 +120,72 @@ TEST(PointLight, InverseSquareOverDiffusePlane) {
   }
 }
 
+// A directional light of irradiance E arriving at angle θ from a diffuse plane's normal: the
+// plane's radiance is ρ/π · E cos θ everywhere (Lambert), for both integrators; from below the
+// one-sided plane it is black.
+TEST(DirectionalLight, LambertOverDiffusePlane) {
+  const auto plane_under = [](const std::string& integrator, const std::string& direction) {
+    return test::render_xml(R"(<scene version="3.0.0">
+      <integrator type=")" + integrator + R"("/>
+      )" + test::sensor_16px("1", "0, 0, 3", "0, 0, 0") + R"(
+      <emitter type="directional"><vector name="direction" value=")" + direction + R"("/>
+        <spectrum name="irradiance" type="d65"><float name="scale" value="3"/></spectrum></emitter>
+      <shape type="rectangle"><transform name="to_world"><scale value="10"/></transform>
+        <bsdf type="diffuse"><float name="reflectance" value="0.5"/></bsdf></shape>
+    </scene>)");
+  };
+  for (const std::string integrator : {"direct", "path"}) {
+    // Straight down, then 60° from the normal (the direction's length does not matter).
+    for (const auto& [direction, cos_theta] : {std::pair<std::string, double>{"0, 0, -1", 1.0},
+                                               std::pair<std::string, double>{"1.7320508, 0, -1", 0.5}}) {
+      const RenderResult r = plane_under(integrator, direction);
+      const double expected = 0.5 / M_PI * 3.0 * cos_theta;
+      for (int c = 0; c < 3; ++c)
+        EXPECT_NEAR(test::mean_channel(r.image, c), expected, 0.02 * expected)
+            << integrator << " direction " << direction << " channel " << c;
+      EXPECT_EQ(r.stats.invalid_samples, 0);
+    }
+    const RenderResult below = plane_under(integrator, "0, 0, 1");
+    for (int c = 0; c < 3; ++c) EXPECT_EQ(test::mean_channel(below.image, c), 0.0) << integrator;
+  }
+  const std::string sensor = test::sensor_16px("1", "0, 0, 3", "0, 0, 0");
+  const std::string both = test::build_error(R"(<scene version="3.0.0">)" + sensor + R"(
+      <emitter type="directional"><vector name="direction" value="0,0,-1"/>
+        <transform name="to_world"><rotate x="1" angle="30"/></transform></emitter></scene>)");
+  EXPECT_NE(both.find("not both"), std::string::npos) << both;
+  const std::string zero = test::build_error(R"(<scene version="3.0.0">)" + sensor + R"(
+      <emitter type="directional"><vector name="direction" value="0,0,0"/></emitter></scene>)");
+  EXPECT_NE(zero.find("'direction'"), std::string::npos) << zero;
+  EXPECT_NE(zero.find("nonzero"), std::string::npos) << zero;
+}
+
+// A spot light of intensity I at height h, shining down on a diffuse plane of albedo ρ, cutoff
+// 20° and beam width 10°: at angle θ from the axis the plane's radiance is
+// ρ/π · I · falloff(θ) · cos³θ / h² (inverse square at distance h/cos θ, Lambert's cos θ), with
+// Mitsuba 3's falloff: 1 within the beam, (20° − θ)/(20° − 10°) between, 0 beyond the cutoff.
+TEST(SpotLight, FalloffOverDiffusePlane) {
+  const double h = 2.0;
+  for (const auto& [theta_deg, falloff] : {std::pair<double, double>{0, 1.0}, {15, 0.5}, {25, 0.0}}) {
+    const double theta = theta_deg * M_PI / 180.0, x = h * std::tan(theta);
+    const std::string at = std::to_string(x) + ", 0, ";
+    const RenderResult r = test::render_xml(R"(<scene version="3.0.0">
+      )" + test::sensor_16px("1", at + "3", at + "0") + R"(
+      <emitter type="spot"><float name="cutoff_angle" value="20"/><float name="beam_width" value="10"/>
+        <transform name="to_world"><lookat origin="0, 0, 2" target="0, 0, 0" up="0, 1, 0"/></transform>
+        <spectrum name="intensity" type="d65"><float name="scale" value="3"/></spectrum></emitter>
+      <shape type="rectangle"><transform name="to_world"><scale value="10"/></transform>
+        <bsdf type="diffuse"><float name="reflectance" value="0.5"/></bsdf></shape>
+    </scene>)");
+    const double expected = 0.5 / M_PI * 3.0 * falloff * std::pow(std::cos(theta), 3) / (h * h);
+    for (int c = 0; c < 3; ++c)
+      EXPECT_NEAR(test::mean_channel(r.image, c), expected, 0.02 * expected + 1e-9) << theta_deg << "° channel " << c;
+  }
+  const std::string e = test::build_error(R"(<scene version="3.0.0">)" + test::sensor_16px("1", "0,0,3", "0,0,0") +
+                                          R"(<emitter type="spot"><float name="cutoff_angle" value="10"/>
+      <float name="beam_width" value="15"/></emitter></scene>)");
+  EXPECT_NE(e.find("'beam_width'"), std::string::npos) << e;
+}
+
 TEST(Determinism, BitIdenticalForOneAndTwoThreads) {
   const std::string path = std::string(SPECTRA_SCENES_DIR) + "/cbox.xml";
   const SceneDescription desc = load_scene_description(path, {{"spp", "8"}});
