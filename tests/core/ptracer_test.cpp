@@ -242,7 +242,20 @@ TEST(PtracerScene, BadParametersNameThemselves) {
   EXPECT_NE(error(R"(<integer name="max_dept" value="3"/>)").find("max_dept"), std::string::npos);
 }
 
-// An emitter that cannot start light paths (none of ours; a future plugin might not).
+TEST(PtracerScene, ASpotLightIsRefusedNamingIt) {
+  // spot (and directional) do not start light paths yet: the render says so, naming the emitter.
+  const std::string xml = R"(<scene version="3.0.0"><integrator type="ptracer"/>)" +
+                          camera_16px("60", "0, 0, 0", "0, 0, 1", "0, 1, 0", 4) +
+                          R"(<emitter type="spot"><spectrum name="intensity" value="1"/></emitter></scene>)";
+  try {
+    test::render_xml(xml);
+    FAIL() << "no error";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("spot("), std::string::npos) << e.what();
+  }
+}
+
+// An emitter that cannot start light paths (a test double).
 class SilentEmitter final : public Emitter {
  public:
   std::optional<EmitterSample> sample(Vec3, Vec2, const SampledWavelengths&) const override { return std::nullopt; }
