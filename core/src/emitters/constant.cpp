@@ -32,6 +32,13 @@ class ConstantEmitter final : public Emitter {
     return warp::square_to_uniform_sphere_pdf();
   }
 
+  bool emits_particles() const override { return true; }
+
+  std::optional<EmittedRay> sample_emission(Vec2 u_pos, Vec2 u_dir, const SampledWavelengths& w,
+                                            const BoundingSphere& scene) const override {
+    return emit_from_environment(sample(scene.center, u_dir, w), u_pos, scene);
+  }
+
   std::optional<SampledSpectrum> uniform_radiance(const SampledWavelengths& w) const override {
     return radiance_->sample(w);
   }

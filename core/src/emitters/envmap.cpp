@@ -132,6 +132,13 @@ class EnvmapEmitter final : public Emitter {
     return distribution_.pdf(Vec2(s, uv.y)) / (2 * kPi * kPi * sin_theta);
   }
 
+  bool emits_particles() const override { return true; }
+
+  std::optional<EmittedRay> sample_emission(Vec2 u_pos, Vec2 u_dir, const SampledWavelengths& w,
+                                            const BoundingSphere& scene) const override {
+    return emit_from_environment(sample(scene.center, u_dir, w), u_pos, scene);
+  }
+
   std::string to_string() const override {
     std::ostringstream s;
     s << "envmap(" << name_ << ", " << w_ << "×" << h_ << ", scale=" << scale_ << ")";
