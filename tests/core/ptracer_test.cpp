@@ -3,8 +3,8 @@
 // diffuse sphere under a uniform sky), a point light over a diffuse plane (L = ρ I cos θ/(π r²)),
 // importance crossing refraction (a camera and a floor inside glass, where radiance is η² times
 // the outside's: without the adjoint's η² the image is 1/η² of `path`'s), max_depth and
-// hide_emitters as Mitsuba defines them, bit-identical images for any thread count, and the
-// errors.
+// hide_emitters as Mitsuba defines them, spot and directional lights against their closed forms,
+// bit-identical images for any thread count, and the errors.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -155,6 +155,55 @@ TEST(PtracerClosedForm, PointLightOverDiffusePlane) {
   EXPECT_NEAR(mean_luminance(r.image), expected, 0.02 * expected);
 }
 
+// A spot light at height 1 shining straight down on a plane of reflectance 0.5, seen from above
+// at height 3: the plane shows L = ρ I s(θ) cos θ / (π r²), with Mitsuba's falloff s = 1 within
+// beam_width, linear in θ down to 0 at cutoff_angle. The view (fov 60) reaches θ ≈ 60°, so it
+// holds the flat beam, the ramp and the dark outside. Both integrators must give that mean:
+// ptracer by the spot's particles, path by next-event estimation.
+TEST(PtracerClosedForm, SpotLightOverDiffusePlane) {
+  constexpr double kCutoffDeg = 35, kBeamDeg = 20;
+  const auto xml = [&](const std::string& integrator, int spp) {
+    return R"(<scene version="3.0.0"><integrator type=")" + integrator + R"("/>)" +
+           camera_16px("60", "0, 3, 0", "0, 0, 0", "0, 0, 1", spp) +
+           R"(<emitter type="spot"><spectrum name="intensity" value="1"/>
+          <float name="cutoff_angle" value=")" + std::to_string(kCutoffDeg) + R"("/>
+          <float name="beam_width" value=")" + std::to_string(kBeamDeg) + R"("/>
+          <transform name="to_world"><lookat origin="0, 1, 0" target="0, 0, 0" up="0, 0, 1"/></transform></emitter>
+        <shape type="rectangle"><transform name="to_world"><scale value="5"/><rotate x="1" angle="-90"/></transform>
+          <bsdf type="diffuse"><spectrum name="reflectance" value="0.5"/></bsdf></shape></scene>)";
+  };
+  const auto scene = build_scene(parse_scene_description(xml("ptracer", 1024), "inline.xml"));
+  double expected = 0;
+  const int n = 256;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const Ray ray = scene->camera->generate_ray(Vec2(16.0f * (i + 0.5f) / n, 16.0f * (j + 0.5f) / n));
+      const Vec3 p = ray.o + ray.d * (-ray.o.y / ray.d.y);
+      const double r2 = double(p.x) * p.x + double(p.z) * p.z + 1.0;
+      const double theta_deg = std::acos(1.0 / std::sqrt(r2)) * 180.0 / M_PI;
+      const double s = theta_deg <= kBeamDeg     ? 1.0
+                       : theta_deg >= kCutoffDeg ? 0.0
+                                                 : (kCutoffDeg - theta_deg) / (kCutoffDeg - kBeamDeg);
+      expected += 0.5 * s / (M_PI * r2 * std::sqrt(r2)) / (double(n) * n);
+    }
+  EXPECT_NEAR(mean_luminance(render(*scene, {}).image), expected, 0.02 * expected);
+  EXPECT_NEAR(mean_luminance(test::render_xml(xml("path", 64)).image), expected, 0.02 * expected);
+}
+
+// A directional light of irradiance E = 1 arriving 30° off the vertical on a plane of reflectance
+// 0.5 that fills the view: L = ρ E cos 30° / π everywhere. Its particles start on the disk of the
+// scene's bounding radius (about 7), of which the view sees a few percent.
+TEST(PtracerClosedForm, DirectionalLightOverDiffusePlane) {
+  const std::string xml = R"(<scene version="3.0.0"><integrator type="ptracer"/>)" +
+                          camera_16px("60", "0, 3, 0", "0, 0, 0", "0, 0, 1", 1024) +
+                          R"(<emitter type="directional"><spectrum name="irradiance" value="1"/>
+          <vector name="direction" x="0.5" y="-0.8660254" z="0"/></emitter>
+        <shape type="rectangle"><transform name="to_world"><scale value="5"/><rotate x="1" angle="-90"/></transform>
+          <bsdf type="diffuse"><spectrum name="reflectance" value="0.5"/></bsdf></shape></scene>)";
+  const double expected = 0.5 * std::cos(M_PI / 6) / M_PI;
+  EXPECT_NEAR(mean_luminance(test::render_xml(xml).image), expected, 0.02 * expected);
+}
+
 // ---------------------------------------------------------------------------------- refraction
 
 // A camera and a diffuse floor inside a glass sphere (n = 1.5, not dispersive, radius 2.5) under
@@ -240,19 +289,6 @@ TEST(PtracerScene, BadParametersNameThemselves) {
   EXPECT_NE(error(R"(<integer name="rr_depth" value="0"/>)").find("rr_depth"), std::string::npos);
   EXPECT_NE(error(R"(<integer name="samples_per_pass" value="0"/>)").find("samples_per_pass"), std::string::npos);
   EXPECT_NE(error(R"(<integer name="max_dept" value="3"/>)").find("max_dept"), std::string::npos);
-}
-
-TEST(PtracerScene, ASpotLightIsRefusedNamingIt) {
-  // spot (and directional) do not start light paths yet: the render says so, naming the emitter.
-  const std::string xml = R"(<scene version="3.0.0"><integrator type="ptracer"/>)" +
-                          camera_16px("60", "0, 0, 0", "0, 0, 1", "0, 1, 0", 4) +
-                          R"(<emitter type="spot"><spectrum name="intensity" value="1"/></emitter></scene>)";
-  try {
-    test::render_xml(xml);
-    FAIL() << "no error";
-  } catch (const SceneError& e) {
-    EXPECT_NE(std::string(e.what()).find("spot("), std::string::npos) << e.what();
-  }
 }
 
 // An emitter that cannot start light paths (a test double).

@@ -2,9 +2,12 @@
 // (W·m⁻²·nm⁻¹, on a surface facing it) from one direction, so a surface of BSDF f sends
 // f · E · |cos θ| towards the viewer, and the light itself is never seen. A delta light: only
 // next-event estimation can find it, and it is not in the one-emitter MIS with BSDF sampling.
+// Its particles start on the disk of the scene's bounding radius that faces the light, so that
+// they cover every ray of its direction that meets the scene: power E·πR² in all.
 #include <cmath>
 #include <limits>
 
+#include "spectra/emitters/emitted_ray.h"
 #include "spectra/emitters/emitter.h"
 #include "spectra/scene/plugin_registry.h"
 #include "spectra/textures/spectrum_property.h"
@@ -32,6 +35,15 @@ class DirectionalEmitter final : public Emitter {
   }
 
   float pdf(Vec3, const SurfaceInteraction*, Vec3) const override { return 0.0f; }
+
+  bool emits_particles() const override { return true; }
+
+  std::optional<EmittedRay> sample_emission(Vec2 u_pos, Vec2 u_dir, const SampledWavelengths& w,
+                                            const BoundingSphere& scene) const override {
+    std::optional<EmittedRay> e = emit_from_environment(sample(scene.center, u_dir, w), u_pos, scene);
+    if (e) e->delta_direction = true;
+    return e;
+  }
 
   // The same irradiance reaches every point.
   std::optional<SampledSpectrum> uniform_radiance(const SampledWavelengths& w) const override {

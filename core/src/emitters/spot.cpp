@@ -1,12 +1,15 @@
 // `spot`: Mitsuba 3's spot light (src/emitters/spot.cpp): a point light at to_world's origin whose
 // radiant intensity I(λ) (W·sr⁻¹·nm⁻¹) along its +z axis falls off with the angle θ from it:
 // 1 inside beam_width, linear in θ down to 0 at cutoff_angle, and 0 beyond. A delta light, like
-// `point`: only next-event estimation can find it.
+// `point`: only next-event estimation can find it. Its particles leave uniformly over the cone
+// of cutoff_angle, as Mitsuba's sample_ray draws them.
 #include <algorithm>
 #include <cmath>
 
 #include "emitters/point_light_sample.h"
+#include "spectra/emitters/emitted_ray.h"
 #include "spectra/emitters/emitter.h"
+#include "spectra/math/warp.h"
 #include "spectra/scene/plugin_registry.h"
 #include "spectra/textures/spectrum_property.h"
 
@@ -41,6 +44,25 @@ class SpotEmitter final : public Emitter {
   }
 
   float pdf(Vec3, const SurfaceInteraction*, Vec3) const override { return 0.0f; }
+
+  bool emits_particles() const override { return true; }
+
+  // A delta position and a direction uniform over the cutoff cone: the weight is
+  // I·falloff(ω) / pdf_dir. The cone holds every direction of nonzero falloff, so no light is
+  // missed.
+  std::optional<EmittedRay> sample_emission(Vec2, Vec2 u_dir, const SampledWavelengths& w,
+                                            const BoundingSphere&) const override {
+    EmittedRay e;
+    e.p = e.ray.o = position_;
+    e.ray.d = Frame(axis_).to_world(warp::square_to_uniform_cone(u_dir, cos_cutoff_));
+    e.pdf_pos = 1.0f;
+    e.pdf_dir = warp::square_to_uniform_cone_pdf(cos_cutoff_);
+    e.delta_position = true;
+    const float f = falloff(e.ray.d);
+    if (!(f > 0) || !(e.pdf_dir > 0)) return std::nullopt;
+    e.weight = intensity_->sample(w) * (f / e.pdf_dir);
+    return e;
+  }
 
   std::string to_string() const override { return "spot(intensity=" + intensity_->to_string() + ")"; }
 

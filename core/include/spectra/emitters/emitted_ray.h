@@ -30,6 +30,8 @@ struct EmittedRay {
   float pdf_pos = 0;    // per unit area; 1 for a delta position (a point light)
   float pdf_dir = 0;    // per steradian
   bool delta_position = false;
+  // A single direction (a distant light): no camera sees the emitter itself, and pdf_dir is 1.
+  bool delta_direction = false;
 };
 
 // The particle of an environment emitter whose direction towards the light was drawn by its own

@@ -246,7 +246,7 @@ class ParticleTracer final : public Integrator {
       splat_if_visible(scene, ray, c, value, w, splats, stats);
       return;
     }
-    if (!e || e->delta_position) return;
+    if (!e || e->delta_position || e->delta_direction) return;
     const std::optional<CameraConnection> c = camera.connect(e->p);
     if (!c) return;
     SurfaceInteraction at;
