@@ -41,6 +41,7 @@ spectra_add_fuzzer(obj spectra_core)
 spectra_add_fuzzer(serialized spectra_core)
 spectra_add_fuzzer(png spectra_core)
 spectra_add_fuzzer(jpeg spectra_core)
+spectra_add_fuzzer(bmp_hdr spectra_core)
 spectra_add_fuzzer(exr spectra_core)
 if(SPECTRA_BUILD_SERVICE)
   # The `--sweep` text of the command line into the proto, and the server's expansion of it.

@@ -208,6 +208,35 @@ def png_seeds():
     write("png", "header_65535x1.png", png(65535, 1, 16, 6, [], idat=zlib.compress(b"\0" * 8)))
 
 
+def bmp(width, height, bits, rows_bottom_up, palette=b"", compression=0, declared=None):
+    """A BMP (BITMAPFILEHEADER + BITMAPINFOHEADER): rows as given, each padded to 4 bytes."""
+    data = b"".join(r + b"\0" * (-len(r) % 4) for r in rows_bottom_up)
+    offset = 54 + len(palette)
+    w, h = declared or (width, height)
+    info = struct.pack("<IiiHHIIiiII", 40, w, h, 1, bits, compression, len(data), 2835, 2835, len(palette) // 4, 0)
+    return b"BM" + struct.pack("<IHHI", offset + len(data), 0, 0, offset) + info + palette + data
+
+
+def bmp_hdr_seeds():
+    write("bmp_hdr", "rgb24_3x2.bmp", bmp(3, 2, 24, [bytes((30, 20, 10, 0, 128, 0, 0, 0, 255)), bytes((50, 100, 200, 3, 2, 1, 90, 90, 90))]))
+    write("bmp_hdr", "palette8_4x2.bmp", bmp(4, 2, 8, [bytes((0, 1, 2, 1)), bytes((2, 1, 0, 0))],
+                                            palette=bytes((0, 0, 255, 0, 0, 255, 0, 0, 255, 0, 0, 0))))
+    write("bmp_hdr", "rle8_4x2.bmp", bmp(4, 2, 8, [bytes((4, 1, 0, 0, 2, 0, 2, 2, 0, 1))],
+                                         palette=bytes((0, 0, 255, 0, 0, 255, 0, 0)), compression=1))
+    write("bmp_hdr", "rgba32_2x2.bmp", bmp(2, 2, 32, [bytes((1, 2, 3, 255, 4, 5, 6, 128)), bytes((7, 8, 9, 0, 10, 11, 12, 64))]))
+    # The texel limit: 8192 x 8192 declared, one row of data.
+    write("bmp_hdr", "header_8192x8192.bmp", bmp(1, 1, 24, [b"\0\0\0"], declared=(8192, 8192)))
+    header = b"#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n"
+    write("bmp_hdr", "flat_2x1.hdr", header + b"-Y 1 +X 2\n" + bytes((128, 64, 32, 129, 200, 100, 10, 140)))
+    # New-style run-length scanlines (width 8 to 32767): 2, 2, width, then each channel as runs
+    # (count > 128: a run of count - 128 copies) and literals (count <= 128: that many bytes).
+    line = bytes((2, 2, 0, 8)) + b"".join(bytes((136, v)) for v in (100, 50, 25, 130))
+    write("bmp_hdr", "rle_8x2.hdr", header + b"-Y 2 +X 8\n" + line + bytes((2, 2, 0, 8)) +
+          bytes((8,)) + bytes(range(8)) + bytes((136, 9, 136, 10, 136, 128)))
+    write("bmp_hdr", "header_8192x8192.hdr", header + b"-Y 8192 +X 8192\n" + line)
+    write("bmp_hdr", "rgbe_magic.hdr", b"#?RGBE\n\n-Y 1 +X 1\n" + bytes((1, 2, 3, 128)))
+
+
 def jpeg_set_size(data, width, height, marker=0xC0):
     """The JPEG with its SOF0 frame size (and marker) replaced: a header declaring another size."""
     at = data.index(b"\xff\xc0")
@@ -456,6 +485,7 @@ def main():
     serialized_seeds()
     png_seeds()
     jpeg_seeds()
+    bmp_hdr_seeds()
     exr_seeds()
     scene_seeds()
     service_seeds()

@@ -408,7 +408,7 @@ TEST(Bitmap, FileErrorsNameFileLineAndParameter) {
   EXPECT_NE(jpeg.find("scene.xml:2"), std::string::npos) << jpeg;
   EXPECT_NE(jpeg.find("JPEG"), std::string::npos) << jpeg;
   test::write_bytes((folder() / "text.png").string(), {'h', 'e', 'l', 'l', 'o', ' ', 'w', 'o', 'r', 'l', 'd'});
-  EXPECT_NE(reflectance_error("text.png", "").find("not a PNG, JPEG or OpenEXR file"), std::string::npos);
+  EXPECT_NE(reflectance_error("text.png", "").find("not a PNG, JPEG, OpenEXR, BMP or Radiance HDR file"), std::string::npos);
 }
 
 // JPEGs made with libjpeg-turbo 2.1.5's cjpeg (tests/data/README.md): 16 × 16 in four uniform
@@ -444,6 +444,77 @@ TEST(Bitmap, JpegTexelsMatchDjpeg) {
     EXPECT_NE(std::string(e.what()).find("JPEG"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("cut.jpg"), std::string::npos) << e.what();
   }
+}
+
+// A 24-bit BMP written here by the format's definition (BITMAPFILEHEADER, BITMAPINFOHEADER,
+// rows of BGR bottom-up, each padded to 4 bytes): its codes come back top row first, as RGB.
+std::vector<uint8_t> bmp_24bit(int w, int h, const std::vector<uint8_t>& rgb_top_down) {
+  const int row = (3 * w + 3) / 4 * 4;
+  const uint32_t size = 54 + uint32_t(row * h);
+  std::vector<uint8_t> b(size, 0);
+  const auto u32 = [&](size_t at, uint32_t v) {
+    for (int i = 0; i < 4; ++i) b[at + i] = uint8_t(v >> (8 * i));
+  };
+  b[0] = 'B', b[1] = 'M';
+  u32(2, size), u32(10, 54), u32(14, 40), u32(18, uint32_t(w)), u32(22, uint32_t(h));
+  b[26] = 1, b[28] = 24;  // planes, bits per pixel; no compression
+  u32(34, uint32_t(row * h));
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      for (int c = 0; c < 3; ++c) b[54 + size_t(h - 1 - y) * row + 3 * x + (2 - c)] = rgb_top_down[(size_t(y) * w + x) * 3 + c];
+  return b;
+}
+
+TEST(Bitmap, BmpTexelsAreItsCodesTopRowFirst) {
+  const std::vector<uint8_t> codes = {255, 0, 0, 0, 128, 0, 10, 20, 30, 200, 100, 50, 1, 2, 3, 90, 90, 90};
+  test::write_bytes((folder() / "three_by_two.bmp").string(), bmp_24bit(3, 2, codes));
+  const BitmapData d = load_bitmap_file((folder() / "three_by_two.bmp").string(), InputLimits{});
+  ASSERT_EQ(d.width, 3);
+  ASSERT_EQ(d.height, 2);
+  ASSERT_EQ(d.channels, 3);
+  EXPECT_TRUE(d.srgb_encoded);
+  for (int y = 0; y < 2; ++y)
+    for (int x = 0; x < 3; ++x)
+      for (int c = 0; c < 3; ++c) EXPECT_EQ(d.at(x, y, c) * 255.0f, float(codes[(size_t(y) * 3 + x) * 3 + c])) << x << y << c;
+  // Cut short, and a header declaring more texels than the limit: refused, naming the file.
+  std::vector<uint8_t> cut = bmp_24bit(3, 2, codes);
+  cut.resize(40);
+  test::write_bytes((folder() / "cut.bmp").string(), cut);
+  EXPECT_THROW(load_bitmap_file((folder() / "cut.bmp").string(), InputLimits{}), std::runtime_error);
+  std::vector<uint8_t> short_texels = bmp_24bit(3, 2, codes);
+  short_texels.resize(short_texels.size() - 4);  // stb would fill the missing texels with black
+  test::write_bytes((folder() / "short.bmp").string(), short_texels);
+  EXPECT_THROW(load_bitmap_file((folder() / "short.bmp").string(), InputLimits{}), std::runtime_error);
+  InputLimits small;
+  small.max_image_texels = 5;
+  try {
+    load_bitmap_file((folder() / "three_by_two.bmp").string(), small);
+    ADD_FAILURE() << "6 texels loaded under a limit of 5";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("max_image_texels"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("three_by_two.bmp"), std::string::npos) << e.what();
+  }
+}
+
+// A Radiance HDR file in its flat (not run-length) form, as the format defines it: a "#?RADIANCE"
+// header, a blank line, "-Y h +X w", then four bytes per texel, mantissas R, G, B and a shared
+// exponent E, top row first. A texel decodes to m · 2^(E − 136) (Walter's rgbe.c; Ward's
+// original adds half a code, 0.2% at these values).
+TEST(Bitmap, RadianceHdrTexelsAreMantissasTimesTheirExponent) {
+  std::string bytes = "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 1 +X 2\n";
+  const uint8_t texels[8] = {128, 64, 32, 129, 200, 100, 10, 140};
+  bytes.append(reinterpret_cast<const char*>(texels), sizeof texels);
+  test::write_bytes((folder() / "sky.hdr").string(), std::vector<uint8_t>(bytes.begin(), bytes.end()));
+  const BitmapData d = load_bitmap_file((folder() / "sky.hdr").string(), InputLimits{});
+  ASSERT_EQ(d.width, 2);
+  ASSERT_EQ(d.height, 1);
+  ASSERT_EQ(d.channels, 3);
+  EXPECT_FALSE(d.srgb_encoded);
+  for (int x = 0; x < 2; ++x)
+    for (int c = 0; c < 3; ++c)
+      EXPECT_FLOAT_EQ(d.at(x, 0, c), std::ldexp(float(texels[4 * x + c]), int(texels[4 * x + 3]) - 136)) << x << c;
+  test::write_bytes((folder() / "cut.hdr").string(), std::vector<uint8_t>(bytes.begin(), bytes.end() - 5));
+  EXPECT_THROW(load_bitmap_file((folder() / "cut.hdr").string(), InputLimits{}), std::runtime_error);
 }
 
 TEST(Bitmap, ParameterErrors) {

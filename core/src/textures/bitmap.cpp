@@ -253,8 +253,8 @@ std::shared_ptr<const Texture> build_bitmap(const SceneNode& node, TextureRole r
 Plugin<TextureFactory> bitmap_texture_plugin() {
   return {"bitmap",
           build_bitmap,
-          "An image (PNG, JPEG or OpenEXR) looked up by (u, v); sRGB-decoded and upsampled unless raw.",
-          {{"filename", "string", "required", "PNG, JPEG or OpenEXR file, relative to the scene folder"},
+          "An image (PNG, JPEG, OpenEXR, BMP or Radiance HDR) looked up by (u, v); sRGB-decoded and upsampled unless raw.",
+          {{"filename", "string", "required", "PNG, JPEG, OpenEXR, BMP or Radiance HDR file, relative to the scene folder"},
            {"filter_type", "string", "bilinear", "bilinear or nearest"},
            {"wrap_mode", "string", "repeat", "repeat, mirror or clamp"},
            {"raw", "boolean", "false", "take the stored values as they are (no sRGB decoding, no spectral upsampling)"},

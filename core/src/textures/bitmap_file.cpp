@@ -23,26 +23,14 @@
 #include "scene/file_bytes.h"
 #include "textures/png_chunk_check.h"
 #include "textures/png_errors.h"
+#include "textures/stb_image_file.h"
+#include "textures/texel_budget.h"
 
 namespace spectra {
 
 namespace {
 
 [[noreturn]] void fail(const std::string& path, const std::string& reason) { fail_file("", path, reason); }
-
-// What one texel costs while it loads: up to three floats kept, and the decoder's buffer of up
-// to three 16-bit samples.
-constexpr uint64_t kBytesPerTexel = 3 * sizeof(float) + 3 * sizeof(uint16_t);
-
-// Why an image of w × h texels, as its header declares, may not be decoded, or "": checked
-// against max_image_texels and claimed against the scene's max_scene_bytes before decoding.
-std::string texel_excess(int64_t w, int64_t h, const InputLimits& limits) {
-  if (w * h > limits.max_image_texels)
-    return "image of " + std::to_string(w) + " × " + std::to_string(h) +
-           " texels exceeds the limit max_image_texels = " + std::to_string(limits.max_image_texels);
-  return claim_scene_bytes(limits, uint64_t(w * h) * kBytesPerTexel,
-                           "the " + std::to_string(w) + " × " + std::to_string(h) + " image's texels");
-}
 
 // ------------------------------------------------------------------------------------ PNG
 
@@ -298,7 +286,9 @@ BitmapData load_bitmap_file(const std::string& path, const InputLimits& limits) 
   if (std::memcmp(magic, kPng, 8) == 0) return load_png(path, limits);
   if (std::memcmp(magic, kExr, 4) == 0) return load_exr(path, limits);
   if (magic[0] == 0xff && magic[1] == 0xd8 && magic[2] == 0xff) return load_jpeg(path, limits);
-  fail(path, "not a PNG, JPEG or OpenEXR file");
+  if (is_bmp_signature(magic, sizeof magic)) return load_bmp(path, limits);
+  if (is_radiance_hdr_signature(magic, sizeof magic)) return load_radiance_hdr(path, limits);
+  fail(path, "not a PNG, JPEG, OpenEXR, BMP or Radiance HDR file");
 }
 
 }  // namespace spectra

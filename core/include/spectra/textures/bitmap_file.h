@@ -1,13 +1,14 @@
 #pragma once
 // Reading the image files that textures and environment maps are made of: PNG (8 or 16 bits
 // per channel, grey or RGB, with or without alpha, palette; via libpng), JPEG (baseline or
-// progressive, grey or colour; via libjpeg) and OpenEXR (half or float; channels R, G, B or a
-// single Y; via OpenEXR). The format is recognised by the file's signature, not its extension.
+// progressive, grey or colour; via libjpeg), OpenEXR (half or float; channels R, G, B or a
+// single Y; via OpenEXR), BMP (8-bit sRGB like PNG) and Radiance HDR (RGBE, linear; both via
+// stb_image). The format is recognised by the file's signature, not its extension.
 // Alpha is dropped: no plugin here reads it.
 //
 // Texel values are returned as stored, without decoding: integer formats give code / (2^bits −
 // 1) in [0, 1] and carry the sRGB transfer curve (`srgb_encoded`), which the caller undoes with
-// srgb_to_linear unless the scene asks for raw data. EXR values are linear already. A JPEG whose
+// srgb_to_linear unless the scene asks for raw data. EXR and HDR values are linear already. A JPEG whose
 // data libjpeg reports as corrupt (it would fill the rest with grey) is refused.
 #include <cstdint>
 #include <string>
