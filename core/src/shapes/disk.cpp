@@ -49,6 +49,12 @@ class DiskShape final : public Shape {
     return {to_world_.apply_point(Vec3(d.x, d.y, 0)), n_, 1.0f / area_};
   }
 
+  void surface_at(const ShapeSample& s, SurfaceInteraction& si) const override {
+    Vec3 local = to_object_.apply_point(s.p);
+    local.z = 0;
+    fill(local, si);
+  }
+
   std::string to_string() const override { return "disk(area=" + std::to_string(area_) + ")"; }
 
  private:

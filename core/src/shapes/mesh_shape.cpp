@@ -92,7 +92,13 @@ class MeshShape final : public Shape {
     s.p = p0 * (1.0f - b.x - b.y) + p1 * b.x + p2 * b.y;
     s.n = face_normals_[i];
     s.pdf = 1.0f / area_;
+    s.prim = unsigned(i);
+    s.bary = b;
     return s;
+  }
+
+  void surface_at(const ShapeSample& s, SurfaceInteraction& si) const override {
+    complete_hit(Ray(), 0.0f, s.prim, s.bary, si);
   }
 
   std::string to_string() const override {

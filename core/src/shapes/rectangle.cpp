@@ -93,6 +93,19 @@ class RectangleShape final : public Shape {
     return float(1.0 / q.S);
   }
 
+  // uv = (a, b) for p = corner + a·ex + b·ey (the mesh's uvs: (0, 0) at local (−1, −1)), solved
+  // with the edges' Gram matrix so that a sheared rectangle gets it right too.
+  void surface_at(const ShapeSample& s, SurfaceInteraction& si) const override {
+    const Vec3 d = s.p - corner_;
+    const double xy = dot_d(x_, y_), dx = dot_d(d, x_), dy = dot_d(d, y_), det = 1.0 - xy * xy;
+    const double a = (dx - xy * dy) / det, b = (dy - xy * dx) / det;
+    si.p = s.p;
+    si.n_geo = normal_;
+    si.shading = Frame(normal_);
+    si.uv = Vec2(float(a / ex_len_), float(b / ey_len_));
+    si.shape = this;
+  }
+
   std::string to_string() const override { return "rectangle: " + mesh_->to_string(); }
 
  private:

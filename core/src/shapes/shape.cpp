@@ -23,4 +23,12 @@ float Shape::pdf_direction(Vec3 ref, const SurfaceInteraction& on_shape) const {
   return dist2 / (cos_light * surface_area());
 }
 
+void Shape::surface_at(const ShapeSample& s, SurfaceInteraction& si) const {
+  si.p = s.p;
+  si.n_geo = s.n;
+  si.shading = Frame(s.n);
+  si.uv = Vec2(0, 0);
+  si.shape = this;
+}
+
 }  // namespace spectra

@@ -80,6 +80,12 @@ class SphereShape final : public Shape {
     return ShapeSample{c_ - n * r_, flip_ ? n : -n, warp::square_to_uniform_cone_pdf_by_gap(gap)};
   }
 
+  void surface_at(const ShapeSample& s, SurfaceInteraction& si) const override {
+    Vec3 local = s.p - c_;
+    local = local * (r_ / norm(local));
+    fill(local, si);
+  }
+
   float pdf_direction(Vec3 ref, const SurfaceInteraction& on_shape) const override {
     const float gap = cone_gap(squared_norm(c_ - ref));
     if (!(gap > 0)) return Shape::pdf_direction(ref, on_shape);

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "spectra/color/cie.h"
 #include "spectra/color/rgb_to_spectrum.h"
 #include "spectra/scene/plugin_registry.h"
 #include "spectra/textures/bitmap_file.h"
@@ -161,7 +162,63 @@ class SpectralBitmap final : public Texture {
   float max_ = 0;
 };
 
+// Emitted radiance: per texel the illuminant's scaled sigmoid (grey texels: a flat one), blended
+// by the footprint, then times D65 once.
+class IlluminantBitmap final : public Texture {
+ public:
+  IlluminantBitmap(std::vector<RgbIlluminantSpectrum> texels, std::vector<float> lum, int w, int h,
+                   const BitmapOptions& o)
+      : grid_(w, h, o), texels_(std::move(texels)), luminance_(std::move(lum)) {
+    for (const RgbIlluminantSpectrum& t : texels_) max_ = std::max(max_, t.scale * t.poly.max_value());
+  }
+  SampledSpectrum eval(const SurfaceInteraction& si, const SampledWavelengths& w) const override {
+    const Footprint f = grid_.footprint(si.uv);
+    SampledSpectrum s(0.0f);
+    for (int i = 0; i < f.count; ++i)
+      if (f.weight[i] != 0) s += texels_[f.texel[i]].poly.sample(w) * (texels_[f.texel[i]].scale * f.weight[i]);
+    for (int i = 0; i < kNumWavelengths; ++i) s[i] *= cie::d65_normalized(w.lambda_nm(i));
+    return s;
+  }
+  float eval_float(const SurfaceInteraction& si) const override {
+    const Footprint f = grid_.footprint(si.uv);
+    float v = 0;
+    for (int i = 0; i < f.count; ++i) v += f.weight[i] * luminance_[f.texel[i]];
+    return v;
+  }
+  float min_value() const override { return 0.0f; }
+  // An upper bound of the radiance's sigmoid part (D65 is normalised to its luminance).
+  float max_value() const override { return max_; }
+  std::string to_string() const override { return grid_.describe("rgb illuminant", 3); }
+
+ private:
+  TexelGrid grid_;
+  std::vector<RgbIlluminantSpectrum> texels_;
+  std::vector<float> luminance_;
+  float max_ = 0;
+};
+
 }  // namespace
+
+std::shared_ptr<const Texture> make_illuminant_bitmap(const BitmapData& d, const BitmapOptions& o) {
+  check_size(d);
+  if (o.raw)
+    throw std::invalid_argument("an emitted radiance is upsampled from its colour; raw = true gives it none, remove raw");
+  const size_t n = size_t(d.width) * size_t(d.height);
+  std::vector<RgbIlluminantSpectrum> texels;
+  texels.reserve(n);
+  std::vector<float> lum(n);
+  for (size_t i = 0; i < n; ++i) {
+    Vec3 rgb;
+    for (int c = 0; c < 3; ++c) {
+      const float v = d.texels[i * d.channels + (d.channels == 1 ? 0 : c)];
+      if (!std::isfinite(v) || v < 0) bad_texel(d, i, "is negative or not finite, which an emitted radiance must not be");
+      rgb[c] = linear(d, v, o);
+    }
+    texels.emplace_back(rgb);
+    lum[i] = luminance(rgb);
+  }
+  return std::make_shared<IlluminantBitmap>(std::move(texels), std::move(lum), d.width, d.height, o);
+}
 
 std::shared_ptr<const Texture> make_reflectance_bitmap(const BitmapData& d, const BitmapOptions& o) {
   check_size(d);
@@ -244,7 +301,12 @@ std::shared_ptr<const Texture> build_bitmap(const SceneNode& node, TextureRole r
   // The file's problems, and the texels it holds, are the filename's.
   return node.with_parameter("filename", [&]() -> std::shared_ptr<const Texture> {
     const BitmapData data = load_bitmap_file(path, node.limits);
-    return role == TextureRole::Reflectance ? make_reflectance_bitmap(data, o) : make_float_bitmap(data, o);
+    switch (role) {
+      case TextureRole::Reflectance: return make_reflectance_bitmap(data, o);
+      case TextureRole::Illuminant: return make_illuminant_bitmap(data, o);
+      case TextureRole::Float: break;
+    }
+    return make_float_bitmap(data, o);
   });
 }
 

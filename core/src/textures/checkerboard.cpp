@@ -47,7 +47,11 @@ std::shared_ptr<const Texture> make_checkerboard_texture(std::shared_ptr<const T
 Plugin<TextureFactory> checkerboard_texture_plugin() {
   return {"checkerboard",
           [](const SceneNode& node, TextureRole role) {
-            auto color = [&](const char* name, float def) {
+            auto color = [&](const char* name, float def) -> std::shared_ptr<const Texture> {
+              if (role == TextureRole::Illuminant) {
+                auto texture = illuminant_texture_or_null(node, name);
+                return texture ? texture : make_constant_texture(illuminant_property(node, name, def));
+              }
               return role == TextureRole::Reflectance ? reflectance_texture(node, name, def)
                                                       : float_texture(node, name, def);
             };

@@ -139,6 +139,18 @@ std::shared_ptr<const Texture> reflectance_texture(const SceneNode& node, const 
   return texture;
 }
 
+std::shared_ptr<const Texture> illuminant_texture_or_null(const SceneNode& node, const std::string& name) {
+  if (node.find(name)) return nullptr;
+  auto child = node.child_named(name);
+  if (!child || child->category != "texture") return nullptr;
+  auto texture = build_texture_node(*child, TextureRole::Illuminant);
+  if (!(texture->max_value() <= kMaxEmittedValue))
+    throw SceneError(child->loc, node.describe() + ": parameter '" + name + "': " + child->describe() +
+                                     " reaches " + short_number(texture->max_value()) + ", above the largest emitted value " +
+                                     short_number(kMaxEmittedValue) + " (its products would overflow single precision)");
+  return texture;
+}
+
 std::shared_ptr<const Texture> float_texture(const SceneNode& node, const std::string& name, float def,
                                              float min_allowed, float max_allowed) {
   std::shared_ptr<const Texture> texture;

@@ -26,6 +26,7 @@ struct EmittedRay {
   Ray ray;              // from x₀ (offset off the surface for area emitters), unit direction ω₀
   Vec3 p;               // x₀ itself
   Vec3 n;               // unit front normal at x₀ on an area emitter; zero elsewhere
+  Vec2 uv;              // x₀'s surface uv on a textured area emitter (for its radiance); else 0
   SampledSpectrum weight;
   float pdf_pos = 0;    // per unit area; 1 for a delta position (a point light)
   float pdf_dir = 0;    // per steradian

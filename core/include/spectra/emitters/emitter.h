@@ -18,6 +18,8 @@
 
 namespace spectra {
 
+class Texture;
+
 struct EmitterSample {
   Vec3 wi;               // unit direction from the reference point to the light
   Vec3 p;                // point on the light (for environment lights: far away along wi)
@@ -63,6 +65,8 @@ class Emitter {
 // Parameters: docs/plugins.md (generated from the plugin registry, which is what the
 // scene loader reads).
 std::shared_ptr<Emitter> make_area_emitter(std::shared_ptr<Spectrum> radiance, const Shape* shape);
+// Radiance from a texture looked up at the uv of each point hit or drawn (Shape::surface_at).
+std::shared_ptr<Emitter> make_textured_area_emitter(std::shared_ptr<const Texture> radiance, const Shape* shape);
 
 // `constant`: uniform radiance from every direction. Sampled uniformly over the sphere.
 // Parameters: docs/plugins.md (generated from the plugin registry, which is what the

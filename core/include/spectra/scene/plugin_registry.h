@@ -112,7 +112,9 @@ class BuildContext {
   virtual void warn(const std::string& message) = 0;
 };
 
-enum class TextureRole { Reflectance, Float };
+// What a texture is read as: a reflectance in [0, 1], a float, or an emitted radiance (an RGB
+// texel upsampled as an illuminant, times D65, as Mitsuba's texture_d65).
+enum class TextureRole { Reflectance, Float, Illuminant };
 enum class SpectrumRole { Reflectance, Illuminant, Unbounded };
 
 using BsdfFactory = std::function<std::shared_ptr<const Bsdf>(const SceneNode&, BuildContext&)>;

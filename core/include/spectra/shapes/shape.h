@@ -20,12 +20,15 @@ struct Bounds3 {
   void expand(Vec3 p) { lo = min(lo, p), hi = max(hi, p); }
 };
 
-// A point on a shape chosen by a sampling routine.
-// A point drawn on a shape. It has no uv: the emitters sample spectra, not textures, and the
-// sphere's uv (an atan2 and an acos) was a fifth of its light-sampling time on Veach's MIS scene.
+// A point drawn on a shape. It has no uv: most emitters are uniform, and the sphere's uv (an
+// atan2 and an acos) was a fifth of its light-sampling time on Veach's MIS scene. A textured
+// emitter asks Shape::surface_at for the uv of the points it draws.
 struct ShapeSample {
   Vec3 p, n;    // position and unit normal (front side)
   float pdf = 0;  // per unit area for sample_position, per steradian for sample_direction
+  // Meshes: the triangle and barycentrics (b1, b2) of p, for surface_at.
+  unsigned prim = 0;
+  Vec2 bary;
 };
 
 class Shape {
@@ -47,6 +50,9 @@ class Shape {
   virtual std::optional<ShapeSample> sample_direction(Vec3 ref, Vec2 u) const;
   // Solid-angle density of sample_direction for the point `on_shape` seen from `ref`.
   virtual float pdf_direction(Vec3 ref, const SurfaceInteraction& on_shape) const;
+  // The surface at a point a sampling routine drew (position, normals, uv), for emitters whose
+  // radiance is a texture. The default knows only the point and its normal (uv 0).
+  virtual void surface_at(const ShapeSample& s, SurfaceInteraction& si) const;
 
   virtual std::string to_string() const = 0;
 

@@ -44,6 +44,9 @@ struct BitmapOptions {
 // Throws std::invalid_argument naming the first bad texel (x, y) and its value.
 std::shared_ptr<const Texture> make_reflectance_bitmap(const BitmapData& data, const BitmapOptions& options);
 std::shared_ptr<const Texture> make_float_bitmap(const BitmapData& data, const BitmapOptions& options);
+// Emitted radiance: an RGB texel as an illuminant (RgbIlluminantSpectrum: its sigmoid scaled,
+// times D65), a grey one as its value times D65. Texels must be finite and non-negative.
+std::shared_ptr<const Texture> make_illuminant_bitmap(const BitmapData& data, const BitmapOptions& options);
 
 // The largest image a bitmap texture loads is InputLimits::max_image_texels of the scene
 // (input_limits.h); the reflectance form keeps 16 bytes per texel.

@@ -39,6 +39,11 @@ std::shared_ptr<Spectrum> unbounded_property(const SceneNode& node, const std::s
 // leave [0, 1].
 std::shared_ptr<const Texture> reflectance_texture(const SceneNode& node, const std::string& name,
                                                    float default_value);
+// An emitted radiance that may vary over the surface: illuminant_property's forms, or a nested
+// or referenced `<texture>` read as an illuminant (TextureRole::Illuminant). Null when the
+// parameter is not a texture, so that the caller keeps its uniform spectrum's faster path.
+// SceneError, at the texture's file:line, when its values could exceed kMaxEmittedValue.
+std::shared_ptr<const Texture> illuminant_texture_or_null(const SceneNode& node, const std::string& name);
 // A scalar parameter that may vary over the surface (a film thickness in nm, a roughness): a
 // float, a uniform spectrum, or a texture read through eval_float (a bitmap's single channel, or
 // the luminance of a raw RGB one). SceneError, at the parameter's file:line, when its values can

@@ -253,6 +253,7 @@ class ParticleTracer final : public Integrator {
     at.p = e->p;
     at.n_geo = e->n;
     at.shading = Frame(e->n);
+    at.uv = e->uv;
     const SampledSpectrum Le = emitter.eval_surface(at, c->wi, w);
     const SampledSpectrum value = Le * (std::fabs(dot(e->n, c->wi)) * c->importance / (e->pdf_pos * choice_pdf));
     splat_if_visible(scene, at.spawn_to(camera.position()), *c, value, w, splats, stats);

@@ -1,0 +1,130 @@
+// An area light whose radiance is a bitmap (`<texture name="radiance" type="bitmap">`, as
+// Mitsuba's texture_d65): the camera sees each texel's radiance where its uv lies on the shape,
+// for the path tracer (uv from the hit) and the particle tracer (uv from Shape::surface_at of
+// the point it drew); and a floor lit only by light samples (uv from surface_at) receives what
+// it receives from BSDF samples that hit the light (uv from the hit), quadrant by quadrant.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "png_bytes.h"
+#include "render_helpers.h"
+#include "spectra/color/cie.h"
+#include "spectra/scene/scene_error.h"
+#include "spectra/textures/bitmap_file.h"
+#include "temp_folder.h"
+
+namespace spectra {
+namespace {
+
+const std::string& folder() {
+  static const test::TempFolder dir("spectra_textured_emitter_test");
+  static const std::string path = dir.path().string();
+  return path;
+}
+
+// A 2 × 2 grey PNG, codes top row first. As Mitsuba's bitmap reads it, v = 0 is the file's top
+// row and u = 0 its left column.
+const uint32_t kCodes[4] = {40, 200, 120, 255};
+std::string quadrants_png() {
+  test::write_bytes(folder() + "/quadrants.png", test::encode_png(2, 2, 1, 8, {kCodes[0], kCodes[1], kCodes[2], kCodes[3]}));
+  return "quadrants.png";
+}
+
+// Scenes read their files from their own folder: the XML is placed beside the PNG.
+RenderResult render_scene(const std::string& xml) {
+  return render(*build_scene(parse_scene_description(xml, folder() + "/scene.xml")), {});
+}
+
+double luminance_of(Vec3 rgb) { return cie::linear_srgb_to_xyz(rgb).y; }
+
+double mean_luminance(const RgbImage& im, int x0, int y0, int x1, int y1) {
+  double s = 0;
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) s += luminance_of(im.at(x, y));
+  return s / (double(x1 - x0) * (y1 - y0));
+}
+
+std::string light_xml(const std::string& to_world) {
+  return R"(<shape type="rectangle"><transform name="to_world">)" + to_world + R"(</transform>
+      <emitter type="area"><texture name="radiance" type="bitmap">
+        <string name="filename" value=")" + quadrants_png() + R"("/>
+        <string name="filter_type" value="nearest"/></texture></emitter></shape>)";
+}
+
+std::string camera(const std::string& origin, const std::string& target, const std::string& up, int px, int spp,
+                   const std::string& fov = "30") {
+  return R"(<sensor type="perspective"><float name="fov" value=")" + fov + R"("/>
+      <transform name="to_world"><lookat origin=")" + origin + R"(" target=")" + target + R"(" up=")" + up +
+         R"("/></transform>
+      <sampler type="independent"><integer name="sample_count" value=")" + std::to_string(spp) + R"("/></sampler>
+      <film type="hdrfilm"><integer name="width" value=")" + std::to_string(px) + R"("/><integer name="height" value=")" +
+         std::to_string(px) + R"("/><rfilter type="box"/></film></sensor>)";
+}
+
+TEST(TexturedAreaEmitter, TheCameraSeesEachTexelWhereItsUvLies) {
+  // The light (the rectangle [-1, 1]², normal +z, uv = ((x + 1)/2, (y + 1)/2)) seen face on from
+  // +z, filling the middle of the view: u grows to the image's right and v upwards, so the
+  // file's top row lies along the image's bottom.
+  for (const char* integrator : {"path", "ptracer"}) {
+    SCOPED_TRACE(integrator);
+    const std::string xml = std::string(R"(<scene version="3.0.0"><integrator type=")") + integrator + R"("/>)" +
+                            camera("0, 0, 4", "0, 0, 0", "0, 1, 0", 32, integrator == std::string("path") ? 4 : 256) +
+                            light_xml("") + "</scene>";
+    const RenderResult r = render_scene(xml);
+    // Quadrant centres, well inside each texel (the rectangle spans about pixels 9..23);
+    // texel (column, row) of the file, row 0 at the top.
+    const auto texel = [&](int tx, int ty) { return double(srgb_to_linear(float(kCodes[ty * 2 + tx]) / 255.0f)); };
+    EXPECT_NEAR(mean_luminance(r.image, 10, 18, 14, 22), texel(0, 0), 0.03 * texel(0, 0));  // u, v < 1/2
+    EXPECT_NEAR(mean_luminance(r.image, 18, 18, 22, 22), texel(1, 0), 0.03 * texel(1, 0));  // u > 1/2
+    EXPECT_NEAR(mean_luminance(r.image, 10, 10, 14, 14), texel(0, 1), 0.03 * texel(0, 1));  // v > 1/2
+    EXPECT_NEAR(mean_luminance(r.image, 18, 10, 22, 14), texel(1, 1), 0.03 * texel(1, 1));
+  }
+}
+
+TEST(TexturedAreaEmitter, LightSamplesSeeTheTexelsBsdfSamplesSee) {
+  // A floor (y = 0) under the light (1 above it, facing down, off to one side, so that the
+  // texels light the quadrants differently), seen from above. `direct` with light samples only
+  // draws points on the light and asks surface_at for their uv; with BSDF samples only, the
+  // light is found by hits. Both are unbiased: each quadrant of the floor's image must agree
+  // within their noise.
+  const auto render_with = [&](int emitter_samples, int bsdf_samples, int spp) {
+    const std::string xml =
+        R"(<scene version="3.0.0"><integrator type="direct"><integer name="emitter_samples" value=")" +
+        std::to_string(emitter_samples) + R"("/><integer name="bsdf_samples" value=")" + std::to_string(bsdf_samples) +
+        R"("/><boolean name="hide_emitters" value="true"/></integrator>)" +
+        camera("0, 4, 0.01", "0, 0, 0", "0, 0, 1", 16, spp, "60") +
+        light_xml(R"(<rotate x="1" angle="90"/><translate x="0.6" y="1"/>)") +
+        R"(<shape type="rectangle"><transform name="to_world"><scale value="3"/><rotate x="1" angle="-90"/></transform>
+          <bsdf type="diffuse"><spectrum name="reflectance" value="0.8"/></bsdf></shape></scene>)";
+    return render_scene(xml).image;
+  };
+  const RgbImage nee = render_with(1, 0, 64), bsdf = render_with(0, 1, 4096);
+  for (int qy = 0; qy < 2; ++qy)
+    for (int qx = 0; qx < 2; ++qx) {
+      const double a = mean_luminance(nee, 8 * qx, 8 * qy, 8 * qx + 8, 8 * qy + 8);
+      const double b = mean_luminance(bsdf, 8 * qx, 8 * qy, 8 * qx + 8, 8 * qy + 8);
+      EXPECT_NEAR(a, b, 0.03 * b) << "quadrant " << qx << ", " << qy;
+    }
+  // The control: the quadrants differ, so a light whose texture were read at the wrong uv
+  // (mirrored, or all at uv 0) would not agree.
+  EXPECT_GT(std::fabs(mean_luminance(nee, 0, 0, 8, 16) - mean_luminance(nee, 8, 0, 16, 16)),
+            0.1 * mean_luminance(nee, 0, 0, 16, 16));
+}
+
+TEST(TexturedAreaEmitter, RawTexelsAreRefusedNamingTheParameter) {
+  const std::string xml = R"(<scene version="3.0.0"><shape type="rectangle"><emitter type="area">
+      <texture name="radiance" type="bitmap"><string name="filename" value=")" +
+                          quadrants_png() + R"("/><boolean name="raw" value="true"/></texture></emitter></shape></scene>)";
+  try {
+    render_scene(xml);
+    FAIL() << "no error";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("raw"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("scene.xml:2"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace spectra
