@@ -7,6 +7,8 @@
 #include <random>
 
 #include "chi2.h"
+#include "render_helpers.h"
+#include "spectra/color/cie.h"
 #include "spectra/render/render_scene.h"
 #include "spectra/shapes/primitives.h"
 
@@ -179,6 +181,64 @@ TEST(LightSampling, TriangleMeshByArea) {
       },
       kSamples, options());
   expect_pass("cube mesh, by area", r);
+}
+
+
+// A tilted light seen nearly edge-on: a disk light (radius 1, facing down and tilted 25° about z)
+// 1 above a diffuse floor. A shadow ray aimed at a point on it from the floor point's offset
+// origin must reach it; aimed from the floor point itself it passed the target by the offset and,
+// at this grazing angle, crossed the disk 0.006 short of t_max (99.8% of them "occluded").
+std::string tilted_disk_floor(int emitter_samples, int bsdf_samples, int spp) {
+  return R"(<scene version="3.0.0"><integrator type="direct"><integer name="emitter_samples" value=")" +
+         std::to_string(emitter_samples) + R"("/><integer name="bsdf_samples" value=")" + std::to_string(bsdf_samples) +
+         R"("/></integrator>
+      <sensor type="perspective"><float name="fov" value="60"/>
+        <transform name="to_world"><lookat origin="0, 4, 0.01" target="0, 0, 0" up="0, 0, 1"/></transform>
+        <sampler type="independent"><integer name="sample_count" value=")" + std::to_string(spp) + R"("/></sampler>
+        <film type="hdrfilm"><integer name="width" value="16"/><integer name="height" value="16"/>
+          <rfilter type="box"/></film></sensor>
+      <shape type="disk"><transform name="to_world"><rotate x="1" angle="90"/><rotate z="1" angle="25"/>
+          <translate y="1"/></transform>
+        <emitter type="area"><spectrum name="radiance" value="0.5"/></emitter></shape>
+      <shape type="rectangle"><transform name="to_world"><scale value="3"/><rotate x="1" angle="-90"/></transform>
+        <bsdf type="diffuse"><spectrum name="reflectance" value="0.8"/></bsdf></shape></scene>)";
+}
+
+TEST(LightSampling, ShadowRaysReachALightSeenNearlyEdgeOn) {
+  auto scene = build_scene(parse_scene_description(tilted_disk_floor(1, 0, 1), "inline.xml"));
+  SurfaceInteraction floor;
+  floor.p = Vec3(-2.0f, 0.0f, 0.5f);  // sees the disk's front 1.5° from its plane
+  floor.n_geo = Vec3(0, 1, 0);
+  floor.shading = Frame(floor.n_geo);
+  const SampledWavelengths w = SampledWavelengths::sample(0.3f);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> u01(0.0f, 1.0f);
+  int drawn = 0, occluded = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const auto s = scene->emitters()[0]->sample(floor.p, Vec2(u01(rng), u01(rng)), w);
+    if (!s) continue;
+    ++drawn;
+    if (scene->occluded(floor.spawn_to(s->p))) ++occluded;
+  }
+  EXPECT_GT(drawn, 1900);
+  EXPECT_EQ(occluded, 0);
+}
+
+TEST(LightSampling, LightSamplesAgreeWithBsdfSamplesUnderATiltedLight) {
+  // The far half of the floor sees the light at grazing angles; there light samples alone gave
+  // 3.5% less than BSDF samples alone (and the particle tracer) before the shadow-ray fix.
+  // Light samples are noisy there too (pdf ∝ 1/cos at the light): 8192 of each give about 1%.
+  const RgbImage nee = test::render_xml(tilted_disk_floor(1, 0, 8192)).image;
+  const RgbImage bsdf = test::render_xml(tilted_disk_floor(0, 1, 8192)).image;
+  for (int qx = 0; qx < 2; ++qx) {
+    double a = 0, b = 0;
+    for (int y = 0; y < 16; ++y)
+      for (int x = 8 * qx; x < 8 * qx + 8; ++x) {
+        a += cie::linear_srgb_to_xyz(nee.at(x, y)).y;
+        b += cie::linear_srgb_to_xyz(bsdf.at(x, y)).y;
+      }
+    EXPECT_NEAR(a / b, 1.0, 0.02) << "half " << qx;
+  }
 }
 
 }  // namespace

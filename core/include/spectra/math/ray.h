@@ -45,10 +45,16 @@ struct SurfaceInteraction {
     r.d = d;
     return r;
   }
-  // A shadow ray towards the point `target` (not included).
+  // A shadow ray towards the point `target` (not included). It is aimed from the offset origin,
+  // not from p: aimed from p, it would pass the target by the offset, and where it meets the
+  // target's surface at a grazing angle, cross that surface short of t_max and count as
+  // occluded (a tilted light seen nearly edge-on lost most of its light samples).
   Ray spawn_to(Vec3 target) const {
-    Ray r = spawn(normalize(target - p));
-    const float dist = norm(target - r.o);
+    Ray r = spawn(target - p);
+    const Vec3 d = target - r.o;
+    const float dist = norm(d);
+    if (!(dist > 0)) return Ray{r.o, n_geo, 0.0f, 0.0f};  // the target is the origin: nothing to test
+    r.d = d / dist;
     r.t_max = dist * (1.0f - kShadowEpsilon);
     return r;
   }
