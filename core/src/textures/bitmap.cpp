@@ -130,18 +130,24 @@ class ScalarBitmap final : public Texture {
   float min_ = 0, max_ = 0;
 };
 
-// RGB reflectances: the sigmoid polynomial of every texel, fitted at load, and its luminance.
+// RGB texels as spectra: the sigmoid polynomial of every texel, fitted at load, and its
+// luminance. A reflectance is the footprint's blend of the polynomials; an emitted radiance
+// (`scales` given: RgbIlluminantSpectrum's) blends them scaled, then multiplies by D65 once.
 class SpectralBitmap final : public Texture {
  public:
-  SpectralBitmap(std::vector<SigmoidPolynomial> polys, std::vector<float> lum, int w, int h, const BitmapOptions& o)
-      : grid_(w, h, o), polys_(std::move(polys)), luminance_(std::move(lum)) {
-    for (const SigmoidPolynomial& p : polys_) max_ = std::max(max_, p.max_value());
+  SpectralBitmap(std::vector<SigmoidPolynomial> polys, std::vector<float> scales, std::vector<float> lum, int w, int h,
+                 const BitmapOptions& o)
+      : grid_(w, h, o), polys_(std::move(polys)), scales_(std::move(scales)), luminance_(std::move(lum)) {
+    for (size_t i = 0; i < polys_.size(); ++i)
+      max_ = std::max(max_, polys_[i].max_value() * (scales_.empty() ? 1.0f : scales_[i]));
   }
   SampledSpectrum eval(const SurfaceInteraction& si, const SampledWavelengths& w) const override {
     const Footprint f = grid_.footprint(si.uv);
-    SampledSpectrum s = polys_[f.texel[0]].sample(w) * f.weight[0];
+    SampledSpectrum s = polys_[f.texel[0]].sample(w) * weight(f, 0);
     for (int i = 1; i < f.count; ++i)
-      if (f.weight[i] != 0) s += polys_[f.texel[i]].sample(w) * f.weight[i];
+      if (f.weight[i] != 0) s += polys_[f.texel[i]].sample(w) * weight(f, i);
+    if (!scales_.empty())
+      for (int i = 0; i < kNumWavelengths; ++i) s[i] *= cie::d65_normalized(w.lambda_nm(i));
     return s;
   }
   float eval_float(const SurfaceInteraction& si) const override {
@@ -150,49 +156,18 @@ class SpectralBitmap final : public Texture {
     for (int i = 0; i < f.count; ++i) v += f.weight[i] * luminance_[f.texel[i]];
     return v;
   }
-  // The sigmoid is positive; blends of texel spectra stay under the largest texel maximum.
+  // The sigmoid is positive; blends of texel spectra stay under the largest texel maximum (for a
+  // radiance, of its sigmoid part: D65 is normalised to its luminance).
   float min_value() const override { return 0.0f; }
   float max_value() const override { return max_; }
-  std::string to_string() const override { return grid_.describe("rgb reflectance", 3); }
+  std::string to_string() const override { return grid_.describe(scales_.empty() ? "rgb reflectance" : "rgb illuminant", 3); }
 
  private:
+  float weight(const Footprint& f, int i) const { return scales_.empty() ? f.weight[i] : scales_[f.texel[i]] * f.weight[i]; }
+
   TexelGrid grid_;
   std::vector<SigmoidPolynomial> polys_;
-  std::vector<float> luminance_;
-  float max_ = 0;
-};
-
-// Emitted radiance: per texel the illuminant's scaled sigmoid (grey texels: a flat one), blended
-// by the footprint, then times D65 once.
-class IlluminantBitmap final : public Texture {
- public:
-  IlluminantBitmap(std::vector<RgbIlluminantSpectrum> texels, std::vector<float> lum, int w, int h,
-                   const BitmapOptions& o)
-      : grid_(w, h, o), texels_(std::move(texels)), luminance_(std::move(lum)) {
-    for (const RgbIlluminantSpectrum& t : texels_) max_ = std::max(max_, t.scale * t.poly.max_value());
-  }
-  SampledSpectrum eval(const SurfaceInteraction& si, const SampledWavelengths& w) const override {
-    const Footprint f = grid_.footprint(si.uv);
-    SampledSpectrum s(0.0f);
-    for (int i = 0; i < f.count; ++i)
-      if (f.weight[i] != 0) s += texels_[f.texel[i]].poly.sample(w) * (texels_[f.texel[i]].scale * f.weight[i]);
-    for (int i = 0; i < kNumWavelengths; ++i) s[i] *= cie::d65_normalized(w.lambda_nm(i));
-    return s;
-  }
-  float eval_float(const SurfaceInteraction& si) const override {
-    const Footprint f = grid_.footprint(si.uv);
-    float v = 0;
-    for (int i = 0; i < f.count; ++i) v += f.weight[i] * luminance_[f.texel[i]];
-    return v;
-  }
-  float min_value() const override { return 0.0f; }
-  // An upper bound of the radiance's sigmoid part (D65 is normalised to its luminance).
-  float max_value() const override { return max_; }
-  std::string to_string() const override { return grid_.describe("rgb illuminant", 3); }
-
- private:
-  TexelGrid grid_;
-  std::vector<RgbIlluminantSpectrum> texels_;
+  std::vector<float> scales_;  // empty for a reflectance
   std::vector<float> luminance_;
   float max_ = 0;
 };
@@ -204,9 +179,8 @@ std::shared_ptr<const Texture> make_illuminant_bitmap(const BitmapData& d, const
   if (o.raw)
     throw std::invalid_argument("an emitted radiance is upsampled from its colour; raw = true gives it none, remove raw");
   const size_t n = size_t(d.width) * size_t(d.height);
-  std::vector<RgbIlluminantSpectrum> texels;
-  texels.reserve(n);
-  std::vector<float> lum(n);
+  std::vector<SigmoidPolynomial> polys(n);
+  std::vector<float> scales(n), lum(n);
   for (size_t i = 0; i < n; ++i) {
     Vec3 rgb;
     for (int c = 0; c < 3; ++c) {
@@ -214,10 +188,12 @@ std::shared_ptr<const Texture> make_illuminant_bitmap(const BitmapData& d, const
       if (!std::isfinite(v) || v < 0) bad_texel(d, i, "is negative or not finite, which an emitted radiance must not be");
       rgb[c] = linear(d, v, o);
     }
-    texels.emplace_back(rgb);
+    const RgbIlluminantSpectrum spectrum(rgb);
+    polys[i] = spectrum.poly;
+    scales[i] = spectrum.scale;
     lum[i] = luminance(rgb);
   }
-  return std::make_shared<IlluminantBitmap>(std::move(texels), std::move(lum), d.width, d.height, o);
+  return std::make_shared<SpectralBitmap>(std::move(polys), std::move(scales), std::move(lum), d.width, d.height, o);
 }
 
 std::shared_ptr<const Texture> make_reflectance_bitmap(const BitmapData& d, const BitmapOptions& o) {
@@ -251,7 +227,7 @@ std::shared_ptr<const Texture> make_reflectance_bitmap(const BitmapData& d, cons
     polys[i] = table.fetch(rgb);
     lum[i] = luminance(rgb);
   }
-  return std::make_shared<SpectralBitmap>(std::move(polys), std::move(lum), d.width, d.height, o);
+  return std::make_shared<SpectralBitmap>(std::move(polys), std::vector<float>(), std::move(lum), d.width, d.height, o);
 }
 
 std::shared_ptr<const Texture> make_float_bitmap(const BitmapData& d, const BitmapOptions& o) {
