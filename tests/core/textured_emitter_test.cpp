@@ -11,6 +11,7 @@
 #include "png_bytes.h"
 #include "render_helpers.h"
 #include "spectra/color/cie.h"
+#include "spectra/render/image.h"
 #include "spectra/scene/scene_error.h"
 #include "spectra/textures/bitmap_file.h"
 #include "temp_folder.h"
@@ -111,6 +112,44 @@ TEST(TexturedAreaEmitter, LightSamplesSeeTheTexelsBsdfSamplesSee) {
   // (mirrored, or all at uv 0) would not agree.
   EXPECT_GT(std::fabs(mean_luminance(nee, 0, 0, 8, 16) - mean_luminance(nee, 8, 0, 16, 16)),
             0.1 * mean_luminance(nee, 0, 0, 16, 16));
+}
+
+// Mitsuba 3 reads a bitmap radiance as it reads a reflectance, without D65: a white texel emits
+// the same at every wavelength, which sRGB shows as (1.20, 0.95, 0.91), where an `rgb` radiance
+// of the same colour is times D65. Mitsuba 3.9.1 scalar_spectral, `direct`, 1024 spp, the
+// rectangle seen face on from 3 units (fov 30, 16 × 16), mean of the central 4 × 4 pixels of a
+// uniform 4 × 4 EXR texture (measured for this test, not in the repository):
+TEST(TexturedAreaEmitter, BitmapRadianceIsReadAsMitsubaReadsIt) {
+  struct Case {
+    const char* name;
+    Vec3 texel, mitsuba;
+  } cases[] = {{"white", {1, 1, 1}, {1.2049221f, 0.9491857f, 0.91359764f}},
+               {"orange", {0.8f, 0.3f, 0.1f}, {0.92403775f, 0.28599933f, 0.08607358f}}};
+  const auto scene_with = [&](const std::string& radiance) {
+    return R"(<scene version="3.0.0"><integrator type="direct"/>)" + camera("0, 0, 3", "0, 0, 0", "0, 1, 0", 16, 256) +
+           R"(<shape type="rectangle"><emitter type="area">)" + radiance + "</emitter></shape></scene>";
+  };
+  const auto centre = [](const RgbImage& im) {
+    Vec3 m(0, 0, 0);
+    for (int y = 6; y < 10; ++y)
+      for (int x = 6; x < 10; ++x) m = m + im.at(x, y) * (1.0f / 16);
+    return m;
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    RgbImage texture;
+    texture.width = texture.height = 4;
+    for (int i = 0; i < 16; ++i) texture.pixels.insert(texture.pixels.end(), {c.texel.x, c.texel.y, c.texel.z});
+    write_exr(folder() + "/" + c.name + ".exr", texture);
+    const Vec3 ours = centre(render_scene(scene_with(R"(<texture name="radiance" type="bitmap"><string name="filename" value=")" +
+                                                     std::string(c.name) + R"(.exr"/></texture>)"))
+                                 .image);
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(ours[k], c.mitsuba[k], 0.015 * c.mitsuba[k]) << "channel " << k;
+  }
+  // The control: an rgb radiance of the orange is times D65, 14% less red (Mitsuba: 0.7984).
+  const Vec3 rgb = centre(render_scene(scene_with(R"(<rgb name="radiance" value="0.8, 0.3, 0.1"/>)")).image);
+  EXPECT_NEAR(rgb.x, 0.7984, 0.015 * 0.7984);
+  EXPECT_GT(cases[1].mitsuba.x - rgb.x, 0.1);
 }
 
 TEST(TexturedAreaEmitter, RawTexelsAreRefusedNamingTheParameter) {

@@ -118,7 +118,7 @@ Plugin<EmitterFactory> area_emitter_plugin() {
             return make_area_emitter(illuminant_property(node, "radiance", 1.0f), shape);
           },
           "Radiance from the front side of the shape it is nested in, uniform or a texture over its (u, v).",
-          {{"radiance", "spectrum, rgb or texture", "1", "emitted radiance, W·m⁻²·sr⁻¹·nm⁻¹ (rgb and RGB texels: times D65)"}}};
+          {{"radiance", "spectrum, rgb or texture", "1", "emitted radiance, W·m⁻²·sr⁻¹·nm⁻¹ (rgb: times D65; a texture's RGB, as Mitsuba, without it)"}}};
 }
 
 }  // namespace spectra

@@ -5,7 +5,6 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "spectra/color/cie.h"
 #include "spectra/color/rgb_to_spectrum.h"
 #include "spectra/scene/plugin_registry.h"
 #include "spectra/textures/bitmap_file.h"
@@ -131,8 +130,8 @@ class ScalarBitmap final : public Texture {
 };
 
 // RGB texels as spectra: the sigmoid polynomial of every texel, fitted at load, and its
-// luminance. A reflectance is the footprint's blend of the polynomials; an emitted radiance
-// (`scales` given: RgbIlluminantSpectrum's) blends them scaled, then multiplies by D65 once.
+// luminance; the footprint's blend of the polynomials, each times its scale when `scales` is
+// given (an emitted radiance whose texels may exceed 1).
 class SpectralBitmap final : public Texture {
  public:
   SpectralBitmap(std::vector<SigmoidPolynomial> polys, std::vector<float> scales, std::vector<float> lum, int w, int h,
@@ -146,8 +145,6 @@ class SpectralBitmap final : public Texture {
     SampledSpectrum s = polys_[f.texel[0]].sample(w) * weight(f, 0);
     for (int i = 1; i < f.count; ++i)
       if (f.weight[i] != 0) s += polys_[f.texel[i]].sample(w) * weight(f, i);
-    if (!scales_.empty())
-      for (int i = 0; i < kNumWavelengths; ++i) s[i] *= cie::d65_normalized(w.lambda_nm(i));
     return s;
   }
   float eval_float(const SurfaceInteraction& si) const override {
@@ -156,8 +153,7 @@ class SpectralBitmap final : public Texture {
     for (int i = 0; i < f.count; ++i) v += f.weight[i] * luminance_[f.texel[i]];
     return v;
   }
-  // The sigmoid is positive; blends of texel spectra stay under the largest texel maximum (for a
-  // radiance, of its sigmoid part: D65 is normalised to its luminance).
+  // The sigmoid is positive; blends of texel spectra stay under the largest texel maximum.
   float min_value() const override { return 0.0f; }
   float max_value() const override { return max_; }
   std::string to_string() const override { return grid_.describe(scales_.empty() ? "rgb reflectance" : "rgb illuminant", 3); }
@@ -179,6 +175,7 @@ std::shared_ptr<const Texture> make_illuminant_bitmap(const BitmapData& d, const
   if (o.raw)
     throw std::invalid_argument("an emitted radiance is upsampled from its colour; raw = true gives it none, remove raw");
   const size_t n = size_t(d.width) * size_t(d.height);
+  const RgbToSpectrumTable& table = RgbToSpectrumTable::srgb();
   std::vector<SigmoidPolynomial> polys(n);
   std::vector<float> scales(n), lum(n);
   for (size_t i = 0; i < n; ++i) {
@@ -188,9 +185,17 @@ std::shared_ptr<const Texture> make_illuminant_bitmap(const BitmapData& d, const
       if (!std::isfinite(v) || v < 0) bad_texel(d, i, "is negative or not finite, which an emitted radiance must not be");
       rgb[c] = linear(d, v, o);
     }
-    const RgbIlluminantSpectrum spectrum(rgb);
-    polys[i] = spectrum.poly;
-    scales[i] = spectrum.scale;
+    // As Mitsuba 3 reads a bitmap radiance: the texel's reflectance sigmoid, not times D65 (a
+    // white texel emits the same at every wavelength); above 1, the sigmoid of rgb / (2 max)
+    // times 2 max, RgbIlluminantSpectrum's scaling without its illuminant.
+    if (max_component(rgb) <= 1.0f) {
+      polys[i] = table.fetch(rgb);
+      scales[i] = 1.0f;
+    } else {
+      const RgbIlluminantSpectrum spectrum(rgb);
+      polys[i] = spectrum.poly;
+      scales[i] = spectrum.scale;
+    }
     lum[i] = luminance(rgb);
   }
   return std::make_shared<SpectralBitmap>(std::move(polys), std::move(scales), std::move(lum), d.width, d.height, o);

@@ -113,7 +113,7 @@ class BuildContext {
 };
 
 // What a texture is read as: a reflectance in [0, 1], a float, or an emitted radiance (an RGB
-// texel upsampled as an illuminant, times D65, as Mitsuba's texture_d65).
+// texel upsampled as Mitsuba 3 does, unbounded and without D65: make_illuminant_bitmap).
 enum class TextureRole { Reflectance, Float, Illuminant };
 enum class SpectrumRole { Reflectance, Illuminant, Unbounded };
 

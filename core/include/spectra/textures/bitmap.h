@@ -44,8 +44,11 @@ struct BitmapOptions {
 // Throws std::invalid_argument naming the first bad texel (x, y) and its value.
 std::shared_ptr<const Texture> make_reflectance_bitmap(const BitmapData& data, const BitmapOptions& options);
 std::shared_ptr<const Texture> make_float_bitmap(const BitmapData& data, const BitmapOptions& options);
-// Emitted radiance: an RGB texel as an illuminant (RgbIlluminantSpectrum: its sigmoid scaled,
-// times D65), a grey one as its value times D65. Texels must be finite and non-negative.
+// Emitted radiance, as Mitsuba 3 reads a bitmap radiance: a texel's RGB upsampled like a
+// reflectance's and not multiplied by D65 (a white texel emits equal energy at every
+// wavelength, sRGB ≈ (1.20, 0.95, 0.93), as in Mitsuba's spectral variants; an `rgb` radiance is
+// times D65). Texels above 1 are scaled as RgbIlluminantSpectrum does, without its illuminant.
+// Texels must be finite and non-negative.
 std::shared_ptr<const Texture> make_illuminant_bitmap(const BitmapData& data, const BitmapOptions& options);
 
 // The largest image a bitmap texture loads is InputLimits::max_image_texels of the scene
