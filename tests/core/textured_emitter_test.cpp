@@ -1,3 +1,6 @@
+// A spot light's `texture` is projected over its cone with Mitsuba's uv (closed form, both
+// integrators).
+//
 // An area light whose radiance is a bitmap (`<texture name="radiance" type="bitmap">`, as
 // Mitsuba's texture_d65): the camera sees each texel's radiance where its uv lies on the shape,
 // for the path tracer (uv from the hit) and the particle tracer (uv from Shape::surface_at of
@@ -150,6 +153,58 @@ TEST(TexturedAreaEmitter, BitmapRadianceIsReadAsMitsubaReadsIt) {
   const Vec3 rgb = centre(render_scene(scene_with(R"(<rgb name="radiance" value="0.8, 0.3, 0.1"/>)")).image);
   EXPECT_NEAR(rgb.x, 0.7984, 0.015 * 0.7984);
   EXPECT_GT(cases[1].mitsuba.x - rgb.x, 0.1);
+}
+
+// A spot light 1 above a floor (reflectance 0.5), shining straight down with the quadrants PNG as
+// its `texture` (nearest), cutoff and beam 40°, seen from above. Mitsuba's projection: with the
+// lookat below, the light's x is world x and its y world z, so the floor point (x, 0, z) lies at
+// uv = (1/2 + x / (2 tan 40°), 1/2 + z / (2 tan 40°)) and shows L = ρ I t(uv) cos θ / (π r²).
+// Both light paths (ptracer) and light samples (path) must give each image quadrant's mean.
+TEST(TexturedSpot, ProjectsItsTextureOverTheCone) {
+  const auto xml = [&](const std::string& integrator, int spp) {
+    return R"(<scene version="3.0.0"><integrator type=")" + integrator + R"("/>)" +
+           camera("0, 3, 0", "0, 0, 0", "0, 0, 1", 16, spp, "60") +
+           R"(<emitter type="spot"><spectrum name="intensity" value="1"/>
+          <float name="cutoff_angle" value="40"/><float name="beam_width" value="40"/>
+          <texture name="texture" type="bitmap"><string name="filename" value=")" + quadrants_png() +
+           R"("/><string name="filter_type" value="nearest"/></texture>
+          <transform name="to_world"><lookat origin="0, 1, 0" target="0, 0, 0" up="0, 0, 1"/></transform></emitter>
+        <shape type="rectangle"><transform name="to_world"><scale value="5"/><rotate x="1" angle="-90"/></transform>
+          <bsdf type="diffuse"><spectrum name="reflectance" value="0.5"/></bsdf></shape></scene>)";
+  };
+  const auto scene = build_scene(parse_scene_description(xml("ptracer", 1024), folder() + "/scene.xml"));
+  const double tan_cutoff = std::tan(40.0 * M_PI / 180.0);
+  double expected[4] = {};
+  const int n = 64;  // sub-positions per pixel side
+  for (int j = 0; j < 16 * n; ++j)
+    for (int i = 0; i < 16 * n; ++i) {
+      const Ray ray = scene->camera->generate_ray(Vec2((i + 0.5f) / n, (j + 0.5f) / n));
+      const Vec3 p = ray.o + ray.d * (-ray.o.y / ray.d.y);
+      const double r2 = double(p.x) * p.x + double(p.z) * p.z + 1.0;
+      if (1.0 / std::sqrt(r2) <= std::cos(40.0 * M_PI / 180.0)) continue;  // outside the cone
+      const double u = 0.5 + 0.5 * p.x / tan_cutoff, v = 0.5 + 0.5 * p.z / tan_cutoff;
+      const int tx = std::min(1, int(u * 2)), ty = std::min(1, int(v * 2));
+      const double t = srgb_to_linear(float(kCodes[ty * 2 + tx]) / 255.0f);
+      expected[(j / (8 * n)) * 2 + (i / (8 * n))] += 0.5 * t / (M_PI * r2 * std::sqrt(r2)) / (64.0 * n * n);
+    }
+  const RgbImage light_paths = render(*scene, {}).image;
+  const RgbImage light_samples = render_scene(xml("path", 64)).image;
+  for (int q = 0; q < 4; ++q) {
+    const int x0 = 8 * (q % 2), y0 = 8 * (q / 2);
+    EXPECT_NEAR(mean_luminance(light_paths, x0, y0, x0 + 8, y0 + 8), expected[q], 0.03 * expected[q]) << "ptracer " << q;
+    EXPECT_NEAR(mean_luminance(light_samples, x0, y0, x0 + 8, y0 + 8), expected[q], 0.03 * expected[q]) << "path " << q;
+  }
+}
+
+TEST(TexturedSpot, AConstantTextureIsRefusedNamingIt) {
+  const std::string xml = R"(<scene version="3.0.0"><emitter type="spot"><float name="texture" value="0.5"/></emitter></scene>)";
+  try {
+    render_scene(xml);
+    FAIL() << "no error";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("'texture'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("scene.xml:1"), std::string::npos) << e.what();
+  }
 }
 
 TEST(TexturedAreaEmitter, RawTexelsAreRefusedNamingTheParameter) {

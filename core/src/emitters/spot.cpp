@@ -2,7 +2,10 @@
 // radiant intensity I(λ) (W·sr⁻¹·nm⁻¹) along its +z axis falls off with the angle θ from it:
 // 1 inside beam_width, linear in θ down to 0 at cutoff_angle, and 0 beyond. A delta light, like
 // `point`: only next-event estimation can find it. Its particles leave uniformly over the cone
-// of cutoff_angle, as Mitsuba's sample_ray draws them.
+// of cutoff_angle, as Mitsuba's sample_ray draws them. An optional `texture` multiplies the
+// intensity, projected over the cone as Mitsuba does: for a direction (x, y, z) in the light's
+// frame, uv = (1/2 + x / (2 z tan(cutoff)), 1/2 + y / (2 z tan(cutoff))), so that the image
+// spans the square the cutoff cone's circle is inscribed in.
 #include <algorithm>
 #include <cmath>
 
@@ -11,6 +14,7 @@
 #include "spectra/emitters/emitter.h"
 #include "spectra/math/warp.h"
 #include "spectra/scene/plugin_registry.h"
+#include "spectra/textures/texture.h"
 #include "spectra/textures/spectrum_property.h"
 
 namespace spectra {
@@ -19,10 +23,23 @@ namespace {
 
 class SpotEmitter final : public Emitter {
  public:
-  SpotEmitter(std::shared_ptr<Spectrum> intensity, const Transform& to_world, float cutoff_rad, float beam_rad)
-      : intensity_(std::move(intensity)), position_(to_world.apply_point(Vec3(0, 0, 0))),
-        axis_(normalize(to_world.apply_vector(Vec3(0, 0, 1)))), cutoff_rad_(cutoff_rad), beam_rad_(beam_rad),
-        cos_cutoff_(std::cos(cutoff_rad)), cos_beam_(std::cos(beam_rad)) {}
+  SpotEmitter(std::shared_ptr<Spectrum> intensity, std::shared_ptr<const Texture> texture, const Transform& to_world,
+              float cutoff_rad, float beam_rad)
+      : intensity_(std::move(intensity)), texture_(std::move(texture)), to_local_(to_world.inverse()),
+        position_(to_world.apply_point(Vec3(0, 0, 0))), axis_(normalize(to_world.apply_vector(Vec3(0, 0, 1)))),
+        cutoff_rad_(cutoff_rad), beam_rad_(beam_rad), cos_cutoff_(std::cos(cutoff_rad)), cos_beam_(std::cos(beam_rad)),
+        uv_factor_(std::tan(cutoff_rad)) {}
+
+  // The intensity leaving along `d` (unit, world) before the falloff: I, times the texture there.
+  SampledSpectrum intensity(Vec3 d, const SampledWavelengths& w) const {
+    SampledSpectrum i = intensity_->sample(w);
+    if (!texture_) return i;
+    const Vec3 local = to_local_.apply_vector(d);
+    SurfaceInteraction si;
+    si.p = position_;
+    si.uv = Vec2(0.5f + 0.5f * local.x / (local.z * uv_factor_), 0.5f + 0.5f * local.y / (local.z * uv_factor_));
+    return i * texture_->eval(si, w);
+  }
 
   // The falloff factor in [0, 1] for light leaving along `d` (unit, world).
   float falloff(Vec3 d) const {
@@ -39,7 +56,7 @@ class SpotEmitter final : public Emitter {
     const float f = falloff(-e->wi);
     if (!(f > 0)) return std::nullopt;
     // Radiance I·falloff / r², as for a point light.
-    e->radiance = intensity_->sample(w) * (f * inv_dist2);
+    e->radiance = intensity(-e->wi, w) * (f * inv_dist2);
     return e;
   }
 
@@ -60,7 +77,7 @@ class SpotEmitter final : public Emitter {
     e.delta_position = true;
     const float f = falloff(e.ray.d);
     if (!(f > 0) || !(e.pdf_dir > 0)) return std::nullopt;
-    e.weight = intensity_->sample(w) * (f / e.pdf_dir);
+    e.weight = intensity(e.ray.d, w) * (f / e.pdf_dir);
     return e;
   }
 
@@ -68,8 +85,10 @@ class SpotEmitter final : public Emitter {
 
  private:
   std::shared_ptr<Spectrum> intensity_;
+  std::shared_ptr<const Texture> texture_;  // or null
+  Transform to_local_;
   Vec3 position_, axis_;
-  float cutoff_rad_, beam_rad_, cos_cutoff_, cos_beam_;
+  float cutoff_rad_, beam_rad_, cos_cutoff_, cos_beam_, uv_factor_;
 };
 
 }  // namespace
@@ -89,7 +108,13 @@ Plugin<EmitterFactory> spot_emitter_plugin() {
             if (!is_finite(to_world.apply_point(Vec3(0, 0, 0))) || !(norm(to_world.apply_vector(Vec3(0, 0, 1))) > 0))
               node.fail("to_world", "must place the light at a finite point with a nonzero +z axis");
             constexpr double kRadPerDeg = M_PI / 180.0;
-            return std::make_shared<SpotEmitter>(illuminant_property(node, "intensity", 1.0f), to_world,
+            // As Mitsuba: the texture, if given, must vary (a constant belongs in the intensity).
+            std::shared_ptr<const Texture> texture = illuminant_texture_or_null(node, "texture");
+            if (!texture && (node.has("texture") || node.child_named("texture")))
+              node.fail("texture", "must be a texture that varies over the beam (e.g. a bitmap); put a constant in intensity");
+            if (texture && !(cutoff_deg < 90))
+              node.fail("cutoff_angle", "a textured spot projects its texture over the cone, which needs a cutoff below 90 degrees");
+            return std::make_shared<SpotEmitter>(illuminant_property(node, "intensity", 1.0f), std::move(texture), to_world,
                                                  float(cutoff_deg * kRadPerDeg), float(beam_deg * kRadPerDeg));
           },
           "A point light shining along to_world's +z, with Mitsuba 3's falloff (flat inside beam_width, "
@@ -97,6 +122,7 @@ Plugin<EmitterFactory> spot_emitter_plugin() {
           {{"intensity", "spectrum or rgb", "1", "radiant intensity on the axis, W·sr⁻¹·nm⁻¹ (rgb: times D65)"},
            {"cutoff_angle", "float", "20", "degrees from the axis beyond which nothing is emitted, in (0, 180]"},
            {"beam_width", "float", "3/4 cutoff_angle", "degrees of full intensity, in [0, cutoff_angle]"},
+           {"texture", "texture", "none", "multiplies the intensity, projected over the cutoff cone (Mitsuba's uv)"},
            {"to_world", "transform", "identity", "places the light at its origin, shining along its +z"}}};
 }
 
