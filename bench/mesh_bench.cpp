@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "spectra/render/perspective_camera.h"
 #include "spectra/bsdfs/diffuse.h"
 #include "spectra/render/integrator.h"
 #include "spectra/shapes/mesh.h"

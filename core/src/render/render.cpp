@@ -49,6 +49,7 @@ RenderStats render_tiles(const RenderScene& scene, const RenderSettings& setting
   std::atomic<uint64_t> rays{0}, terminated{0}, samples{0};
   const auto start = std::chrono::steady_clock::now();
 
+  const bool lens = scene.camera->needs_lens_sample();
   auto render_tile = [&](const Tile& t) {
     std::vector<FilmTile> point_tiles;
     point_tiles.reserve(films.size());
@@ -87,7 +88,9 @@ RenderStats render_tiles(const RenderScene& scene, const RenderSettings& setting
           const Vec2 jitter = sampler.get_2d();
           film_pos[count] = Vec2(float(x) + jitter.x, float(y) + jitter.y);
           w[count] = SampledWavelengths::sample(sampler.get_1d());
-          camera_rays[count] = scene.camera->generate_ray(film_pos[count]);
+          // A lens sample only for a lens: a pinhole's streams stay as they were.
+          const Vec2 u_lens = lens ? sampler.get_2d() : Vec2(0.5f, 0.5f);
+          camera_rays[count] = scene.camera->generate_ray(film_pos[count], u_lens);
           if (++count == kRayPacketSize) flush();
         }
       }

@@ -1,11 +1,15 @@
 #pragma once
-// `perspective`: a pinhole camera (Mitsuba 3 conventions). Camera space looks down +z with +y
-// up; the image's left edge is camera +x, as Mitsuba's `lookat` sets it up.
+// Camera: what a sensor plugin gives the renderer. The path integrators ask it for the ray of a
+// film position (and, for a lens, a point on the aperture); the particle tracer asks it how a
+// scene point sees it (connect): where the point lands on the film and the importance it
+// receives there (Veach 1997 §10.2; pbrt-v4's Camera::SampleWi).
 //
-// Parameters: docs/plugins.md (generated from the plugin registry, which is what the
-// scene loader reads).
-//
-//   <sensor type="perspective"><float name="fov" value="40"/> ...</sensor>
+// The sensors (Mitsuba 3's, with their parameters; docs/plugins.md):
+//   perspective   a pinhole (perspective_camera.h)
+//   thinlens      a thin lens of radius aperture_radius focused at focus_distance (thinlens_camera.h)
+//   orthographic  parallel rays from a rectangle (orthographic_camera.h)
+// Camera space looks down +z with +y up; the image's left edge is camera +x, as Mitsuba's
+// `lookat` sets it up.
 #include <optional>
 #include <string>
 
@@ -17,55 +21,41 @@ namespace spectra {
 enum class FovAxis { X, Y, Diagonal, Smaller, Larger };
 
 // A point's view of the camera, for light paths that end there (the particle tracer's
-// connections; pbrt-v4 PerspectiveCamera::SampleWi with a pinhole, Veach 1997 §10.2).
+// connections; pbrt-v4 PerspectiveCamera::SampleWi, Veach 1997 §10.2).
 struct CameraConnection {
   Vec2 film_pos;     // where the point lands on the film, in pixel coordinates as generate_ray's
-  Vec3 wi;           // unit direction from the point to the pinhole
-  float dist = 0;    // from the point to the pinhole, scene units
-  // We(ω)/dist², per unit area perpendicular to wi at the point: a light path whose throughput at
-  // the point is β reaches the image with β·f·|cos θ|·importance (f and cos θ at the point).
+  Vec3 wi;           // unit direction from the point to the camera point p_camera
+  Vec3 p_camera;     // the point of the camera joined to (the pinhole, or a point on the lens)
+  float dist = 0;    // from the point to p_camera, scene units
+  // We/dist², per unit area perpendicular to wi at the point, already divided by the density of
+  // the lens point drawn (a pinhole has none): a light path whose throughput at the point is β
+  // reaches the image with β·f·|cos θ|·importance (f and cos θ at the point).
   float importance = 0;
 };
 
-// Camera importance (Veach 1997 §5.2 and ch. 10; pbrt-v4 §5.1.4 PerspectiveCamera::We). A
-// pinhole's We(ω) is the density over directions of the rays generate_ray makes from uniform film
-// positions: with the image plane at z = 1 in camera space, of area A = 4 tan(fov_x/2)
-// tan(fov_y/2), a film point's area dA maps to dω = cos³θ dA, so
-//   We(ω) = 1 / (A cos³θ)   inside the image, 0 outside,
-// and ∫ We dω = 1 over the sphere. pbrt-v4 writes 1/(A cos⁴θ) per unit lens area and solid angle,
-// and the cos θ of the lens turns it into ours. A to_world that is not a rotation (Mitsuba scenes
-// mirror the camera with scale x = −1, or may stretch it) changes the solid angle of directions by
-// the Jacobian |M d|³ / |det M| (d unit in camera space, M the linear part), which is included.
-
-class PerspectiveCamera {
+class Camera {
  public:
-  PerspectiveCamera(const Transform& to_world, float fov_degrees, FovAxis axis, int width,
-                    int height, float near_clip, float far_clip);
-  // film_pos in pixel coordinates over [0, width] × [0, height], top-left origin.
-  Ray generate_ray(Vec2 film_pos) const;
-  Vec3 position() const { return origin_; }
-  // We(ω) for a world direction d (unit) leaving the pinhole, per steradian; 0 outside the image.
-  // Writes the film position it lands on into film_pos when given and nonzero.
-  float importance(Vec3 d, Vec2* film_pos = nullptr) const;
-  // The connection from world point p to the camera; none when p is behind the camera, outside
-  // the field of view, or nearer than near_clip or farther than far_clip along its ray (the
-  // distances generate_ray's rays are clipped to).
-  std::optional<CameraConnection> connect(Vec3 p) const;
-  std::string to_string() const;
+  virtual ~Camera() = default;
 
- private:
-  // d (world, unit) in camera space scaled to z = 1, its film position and the factor that makes
-  // 1/(A cos³θ) a density per world steradian; false behind the camera or outside the image.
-  bool project(Vec3 d, Vec2& film_pos, float& cos_theta_cam, float& jacobian) const;
+  // film_pos in pixel coordinates over [0, width] × [0, height], top-left origin; u_lens in
+  // [0, 1)², a point on the aperture, read only when needs_lens_sample().
+  virtual Ray generate_ray(Vec2 film_pos, Vec2 u_lens) const = 0;
+  Ray generate_ray(Vec2 film_pos) const { return generate_ray(film_pos, Vec2(0.5f, 0.5f)); }
+  // Whether generate_ray and connect read u_lens: callers draw it from their sampler only then,
+  // so that a pinhole's sample streams stay as they are.
+  virtual bool needs_lens_sample() const { return false; }
 
-  Transform to_world_, to_camera_;
-  Vec3 origin_;
-  float abs_det_;  // |det| of to_world's linear part
-  float inv_image_area_;  // 1 / A, A the image plane's area at z = 1
-  int width_, height_;
-  float tan_half_x_, tan_half_y_;
-  float inv_width_, inv_height_;
-  float near_clip_, far_clip_;
+  // Why light paths cannot be joined to this camera (the particle tracer refuses it with this
+  // reason), or nothing when connect() works.
+  virtual std::optional<std::string> cannot_connect_reason() const { return std::nullopt; }
+  // The connection from world point p to the camera through the lens point u_lens; none when p
+  // is behind the camera, outside the field of view, or outside the clip distances.
+  virtual std::optional<CameraConnection> connect(Vec3 p, Vec2 u_lens) const = 0;
+  std::optional<CameraConnection> connect(Vec3 p) const { return connect(p, Vec2(0.5f, 0.5f)); }
+
+  // The sensor plugin's name (`perspective`, ...), for messages.
+  virtual std::string plugin_name() const = 0;
+  virtual std::string to_string() const = 0;
 };
 
 }  // namespace spectra

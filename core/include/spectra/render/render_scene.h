@@ -62,7 +62,7 @@ class RenderScene {
   const std::vector<const Emitter*>& environment_emitters() const { return environment_; }
   size_t triangle_count() const;
 
-  std::unique_ptr<PerspectiveCamera> camera;
+  std::unique_ptr<Camera> camera;
   FilmSettings film;
   SamplerSettings sampler;
   std::unique_ptr<Integrator> integrator;

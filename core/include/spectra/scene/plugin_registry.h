@@ -22,7 +22,7 @@ class Bsdf;
 class Emitter;
 class FresnelTerm;
 class Integrator;
-class PerspectiveCamera;
+class Camera;
 class Shape;
 class Spectrum;
 class Texture;
@@ -123,7 +123,7 @@ using EmitterFactory = std::function<std::shared_ptr<Emitter>(const SceneNode&, 
 using ShapeFactory = std::function<std::shared_ptr<Shape>(const SceneNode&)>;
 using TextureFactory = std::function<std::shared_ptr<const Texture>(const SceneNode&, TextureRole)>;
 using SpectrumFactory = std::function<std::shared_ptr<Spectrum>(const SceneNode&, SpectrumRole)>;
-using SensorFactory = std::function<std::unique_ptr<PerspectiveCamera>(const SceneNode&, const FilmSettings&)>;
+using SensorFactory = std::function<std::unique_ptr<Camera>(const SceneNode&, const FilmSettings&)>;
 using FilmFactory = std::function<FilmSettings(const SceneNode&, BuildContext&)>;
 using RfilterFactory = std::function<PixelFilter(const SceneNode&)>;
 using SamplerFactory = std::function<SamplerSettings(const SceneNode&, BuildContext&)>;

@@ -1,7 +1,7 @@
 // `ptracer`: particle tracing, Mitsuba 3's integrator of that name (src/integrators/ptracer.cpp
 // there) with its parameters. Each light path starts at an emitter chosen uniformly, and every
 // vertex that can scatter into a direction of its choice (a surface with a smooth lobe, or the
-// emitter itself) is joined to the pinhole by a shadow ray and splats its contribution where it
+// emitter itself) is joined to the camera (its pinhole, or a point of its lens) by a shadow ray and splats its contribution where it
 // lands on the film (Veach 1997 §10.2, "light tracing"; pbrt-v4's BDPT with t = 1).
 //
 // Transport is of importance, not radiance, so the BSDF is used in its adjoint form
@@ -95,6 +95,10 @@ class ParticleTracer final : public Integrator {
   bool render_image(const RenderScene& scene, const RenderSettings& settings, const ProgressCallback& progress,
                     const CancelToken* cancel, RenderResult& out) const override {
     if (!scene.camera) throw std::invalid_argument("render: scene has no camera");
+    if (const std::optional<std::string> why = scene.camera->cannot_connect_reason())
+      throw SceneError("the ptracer integrator joins light paths to the camera, and the " +
+                       scene.camera->plugin_name() + " sensor cannot be joined to: " + *why +
+                       "; render this scene with `path`");
     for (const auto& e : scene.emitters())
       if (!e->emits_particles())
         throw SceneError("the ptracer integrator needs emitters that emit particles, and " + e->to_string() +
@@ -157,7 +161,8 @@ class ParticleTracer final : public Integrator {
     const float choice_pdf = 1.0f / float(n);
     const Vec2 u_pos = sampler.get_2d(), u_dir = sampler.get_2d(), u_visible = sampler.get_2d();
     const std::optional<EmittedRay> e = emitter.sample_emission(u_pos, u_dir, w, sphere);
-    if (!hide_emitters_ && max_depth_ >= 1) connect_emitter(scene, emitter, e, u_visible, choice_pdf, w, splats, stats);
+    if (!hide_emitters_ && max_depth_ >= 1)
+      connect_emitter(scene, emitter, e, u_visible, lens_sample(scene, sampler), choice_pdf, w, splats, stats);
     if (!e || max_depth_ < 2) return;
 
     Particle p;
@@ -174,7 +179,7 @@ class ParticleTracer final : public Integrator {
       const Bsdf& bsdf = *si->shape->bsdf;
       const Vec3 wo_world = -p.ray.d;
       const Vec3 wo = si->shading.to_local(wo_world);
-      if (bsdf.has_smooth()) connect_vertex(scene, *si, bsdf, p, wo_world, wo, w, splats, stats);
+      if (bsdf.has_smooth()) connect_vertex(scene, *si, bsdf, p, wo_world, wo, w, lens_sample(scene, sampler), splats, stats);
       // The next vertex's connection would make a path of segments + 2.
       if (p.segments + 2 > max_depth_) return;
       const float u_lobe = sampler.get_1d();
@@ -205,6 +210,11 @@ class ParticleTracer final : public Integrator {
     }
   }
 
+  // A point on the camera's lens, drawn only for a lens so that a pinhole's streams stay as they were.
+  static Vec2 lens_sample(const RenderScene& scene, Sampler& sampler) {
+    return scene.camera->needs_lens_sample() ? sampler.get_2d() : Vec2(0.5f, 0.5f);
+  }
+
   // Veach 1997 eq. 5.19 for the step from wo (towards the light) to wi (the sampled direction),
   // both in world space; 0 where a direction grazes the true surface.
   static float shading_normal_correction(const SurfaceInteraction& si, Vec3 wo, Vec3 wi) {
@@ -215,10 +225,10 @@ class ParticleTracer final : public Integrator {
 
   // The light path so far, ending at `si` and turned towards the camera.
   void connect_vertex(const RenderScene& scene, const SurfaceInteraction& si, const Bsdf& bsdf, const Particle& p,
-                      Vec3 wo_world, Vec3 wo, const SampledWavelengths& w, Splats& splats,
+                      Vec3 wo_world, Vec3 wo, const SampledWavelengths& w, Vec2 u_lens, Splats& splats,
                       PathStats& stats) const {
     if (p.segments + 1 > max_depth_) return;
-    const std::optional<CameraConnection> c = scene.camera->connect(si.p);
+    const std::optional<CameraConnection> c = scene.camera->connect(si.p, u_lens);
     if (!c) return;
     const float cos_o_geo = std::fabs(dot(wo_world, si.n_geo));
     if (!(cos_o_geo > 0)) return;
@@ -226,14 +236,14 @@ class ParticleTracer final : public Integrator {
     const SampledSpectrum f = bsdf.eval(si, si.shading.to_local(c->wi), wo, wc);
     SampledSpectrum value = p.beta * f * (std::fabs(dot(c->wi, si.n_geo)) / cos_o_geo * c->importance);
     if (p.medium_sigma_a) value *= transmittance(*p.medium_sigma_a, wc, c->dist);
-    splat_if_visible(scene, si.spawn_to(scene.camera->position()), *c, value, wc, splats, stats);
+    splat_if_visible(scene, si.spawn_to(c->p_camera), *c, value, wc, splats, stats);
   }
 
   // The emitter seen directly: the light path of one segment.
   void connect_emitter(const RenderScene& scene, const Emitter& emitter, const std::optional<EmittedRay>& e,
-                       Vec2 u_visible, float choice_pdf, const SampledWavelengths& w, Splats& splats,
-                       PathStats& stats) const {
-    const PerspectiveCamera& camera = *scene.camera;
+                       Vec2 u_visible, Vec2 u_lens, float choice_pdf, const SampledWavelengths& w,
+                       Splats& splats, PathStats& stats) const {
+    const Camera& camera = *scene.camera;
     if (emitter.is_environment()) {
       // A ray from a uniform film position has the density We, so Le·We/pdf is Le: the camera's
       // own sampling, which finds a sky in a narrow view where the emitter's (uniform, for a
@@ -241,13 +251,13 @@ class ParticleTracer final : public Integrator {
       // emitter's sampling instead.
       CameraConnection c;
       c.film_pos = Vec2(u_visible.x * float(scene.film.width), u_visible.y * float(scene.film.height));
-      const Ray ray = camera.generate_ray(c.film_pos);
+      const Ray ray = camera.generate_ray(c.film_pos, u_lens);
       const SampledSpectrum value = emitter.eval_environment(ray.d, w) * (1.0f / choice_pdf);
       splat_if_visible(scene, ray, c, value, w, splats, stats);
       return;
     }
     if (!e || e->delta_position) return;
-    const std::optional<CameraConnection> c = camera.connect(e->p);
+    const std::optional<CameraConnection> c = camera.connect(e->p, u_lens);
     if (!c) return;
     SurfaceInteraction at;
     at.p = e->p;
@@ -255,7 +265,7 @@ class ParticleTracer final : public Integrator {
     at.shading = Frame(e->n);
     const SampledSpectrum Le = emitter.eval_surface(at, c->wi, w);
     const SampledSpectrum value = Le * (std::fabs(dot(e->n, c->wi)) * c->importance / (e->pdf_pos * choice_pdf));
-    splat_if_visible(scene, at.spawn_to(camera.position()), *c, value, w, splats, stats);
+    splat_if_visible(scene, at.spawn_to(c->p_camera), *c, value, w, splats, stats);
   }
 
   int max_depth_, rr_depth_;

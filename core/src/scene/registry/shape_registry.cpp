@@ -11,6 +11,7 @@ Plugin<ShapeFactory> rectangle_shape_plugin();
 Plugin<ShapeFactory> cube_shape_plugin();
 Plugin<ShapeFactory> disk_shape_plugin();
 Plugin<ShapeFactory> sphere_shape_plugin();
+Plugin<ShapeFactory> cylinder_shape_plugin();
 
 const PluginRegistry<ShapeFactory>& shape_plugins() {
   static const PluginRegistry<ShapeFactory> registry("shape", {
@@ -20,7 +21,8 @@ const PluginRegistry<ShapeFactory>& shape_plugins() {
       rectangle_shape_plugin(),
       cube_shape_plugin(),
       disk_shape_plugin(),
-      sphere_shape_plugin()});
+      sphere_shape_plugin(),
+      cylinder_shape_plugin()});
   return registry;
 }
 
