@@ -39,6 +39,9 @@ SCENES = [
     ("glass_checker", 4096),
     ("roughplastic_envmap", 4096),
     ("principled_envmap", 4096),
+    ("orthographic_checker", 4096),
+    ("thinlens_spheres", 4096),
+    ("cylinder_light", 4096),
 ]
 
 

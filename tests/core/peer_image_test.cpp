@@ -182,5 +182,42 @@ TEST(PeerImage, PrincipledControlsFail) {
             kPrincipled.floor_multiple);
 }
 
+// An orthographic view of a checkerboard floor and two spheres: checks the view's extent
+// ([-1, 1] × [-1/a, 1/a] scaled by to_world), its aspect and orientation, and its parallel rays.
+const PeerCheck kOrthographic{"orthographic_checker", 128, 0.01, 2.0};
+TEST(PeerImage, OrthographicView) { compare_with_peer(kOrthographic); }
+
+// Control: a view 6% wider (scale 1.7 for 1.6) must fail.
+TEST(PeerImage, OrthographicControlFails) {
+  EXPECT_GT(compare_with_peer(kOrthographic, {"<scale x=\"1.6\" y=\"1.6\"/>", "<scale x=\"1.7\" y=\"1.7\"/>"}),
+            kOrthographic.floor_multiple);
+}
+
+// Three spheres at different depths through a thin lens focused on the middle one, with the
+// default 50 mm field of view: checks the lens sampling, the focal plane and the blur around it.
+const PeerCheck kThinLens{"thinlens_spheres", 128, 0.01, 2.0};
+TEST(PeerImage, ThinLensDepthOfField) { compare_with_peer(kThinLens); }
+
+// Controls: the focus on the near sphere (2.6 for 4.2) and a pinhole (aperture 0) must fail.
+TEST(PeerImage, ThinLensControlsFail) {
+  EXPECT_GT(compare_with_peer(kThinLens, {"value=\"4.2\"", "value=\"2.6\""}), kThinLens.floor_multiple);
+  EXPECT_GT(compare_with_peer(kThinLens, {"value=\"0.12\"", "value=\"0\""}), kThinLens.floor_multiple);
+}
+
+// A tilted checkerboard cylinder and an emitting one over a floor, seen with a principal point
+// offset: checks the cylinder's hits, normals, uv (u around, v along) and area sampling as a
+// light, and principal_point_offset_x/y.
+const PeerCheck kCylinder{"cylinder_light", 256, 0.01, 2.0};
+TEST(PeerImage, CylindersAndPrincipalPoint) { compare_with_peer(kCylinder); }
+
+// Controls: the checkerboard's u and v swapped (scale 3 × 8 for 8 × 3), the light 10% thicker,
+// and the principal point offset mirrored must fail.
+TEST(PeerImage, CylinderControlsFail) {
+  EXPECT_GT(compare_with_peer(kCylinder, {"<scale x=\"8\" y=\"3\"/>", "<scale x=\"3\" y=\"8\"/>"}),
+            kCylinder.floor_multiple);
+  EXPECT_GT(compare_with_peer(kCylinder, {"value=\"0.15\"", "value=\"0.165\""}), kCylinder.floor_multiple);
+  EXPECT_GT(compare_with_peer(kCylinder, {"value=\"0.08\"", "value=\"-0.08\""}), kCylinder.floor_multiple);
+}
+
 }  // namespace
 }  // namespace spectra
