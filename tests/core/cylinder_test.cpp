@@ -2,7 +2,8 @@
 // independent solve in world space (the distance to the axis from a cross product, in long
 // double), the hit's position, normal and Mitsuba's uv = (φ/2π, z/length), the area 2π r L under
 // a uniform scale, a chi-square test of its area sampling (uniform over (φ, z), with a control
-// that must fail), and its errors, which name file, line and parameter.
+// that must fail), Mitsuba's own values for a tilted one, and its errors, which name file, line
+// and parameter.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -165,6 +166,30 @@ TEST(Cylinder, AreaSamplingIsUniformOverTheSurface) {
 
 TEST(Cylinder, ControlANonUniformSamplerFailsTheTest) {
   EXPECT_LT(area_sampling_p_value(cases()[1], true), 0.01);
+}
+
+// Mitsuba 3.9.1's hit record and area sample of a cylinder from (0, 0, 0) to (1, 0, 0), radius
+// 0.5, rotated 30° about +y (printed by bench/cylinder_peer_values.py): the frame about an axis
+// that is not +z fixes where u starts and which way it runs, and the tangent.
+TEST(CylinderMitsuba, HitAndSampleMatchMitsubasValues) {
+  const auto shape = make_cylinder_shape(Vec3(0, 0, 0), Vec3(1, 0, 0), 0.5f, false, Transform::rotate(Vec3(0, 1, 0), 30));
+  Ray ray;
+  ray.o = Vec3(0.4f, 3, 0.1f);
+  ray.d = Vec3(0, -1, 0);
+  const std::optional<float> t = shape->intersect(ray);
+  ASSERT_TRUE(t);
+  EXPECT_NEAR(*t, 2.590294f, 1e-5f);
+  SurfaceInteraction si;
+  shape->complete_hit(ray, *t, 0, Vec2(), si);
+  EXPECT_LT(norm(si.p - Vec3(0.4f, 0.409706f, 0.1f)), 1e-5f);
+  EXPECT_LT(norm(si.n_geo - Vec3(0.286602f, 0.819412f, 0.49641f)), 1e-5f);
+  EXPECT_NEAR(si.uv.x, 0.34715f, 1e-5f);
+  EXPECT_NEAR(si.uv.y, 0.29641f, 1e-5f);
+  EXPECT_LT(norm(si.shading.s - Vec3(0.409706f, -0.573205f, 0.709632f)), 1e-5f);
+  const ShapeSample s = shape->sample_position(Vec2(0.3f, 0.1f));
+  EXPECT_LT(norm(s.p - Vec3(0.0575534f, 0.293893f, -0.500315f)), 1e-5f);
+  EXPECT_LT(norm(s.n - Vec3(-0.404509f, 0.587785f, -0.700629f)), 1e-5f);
+  EXPECT_NEAR(s.pdf, 0.318310f, 1e-6f);
 }
 
 TEST(CylinderScene, PluginReadsMitsubasParametersAndRefusesBadOnes) {
