@@ -52,6 +52,16 @@ inline std::string sphere_scene_with(const std::string& bsdf_xml) {
          bsdf_xml + "\n</shape></scene>";
 }
 
+// relMSE = mean((x − ref)² / (ref² + 0.01)) over pixels and channels (tests/data/README.md).
+inline double rel_mse(const RgbImage& x, const RgbImage& ref) {
+  double s = 0;
+  for (size_t i = 0; i < x.pixels.size(); ++i) {
+    const double d = double(x.pixels[i]) - ref.pixels[i];
+    s += d * d / (double(ref.pixels[i]) * ref.pixels[i] + 0.01);
+  }
+  return s / x.pixels.size();
+}
+
 inline double mean_channel(const RgbImage& img, int c) {
   double s = 0;
   for (int i = 0; i < img.width * img.height; ++i) s += img.pixels[3 * i + c];

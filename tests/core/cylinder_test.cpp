@@ -1,7 +1,7 @@
 // The `cylinder` shape (core/src/shapes/cylinder.cpp) against closed forms: hits against an
 // independent solve in world space (the distance to the axis from a cross product, in long
 // double), the hit's position, normal and Mitsuba's uv = (φ/2π, z/length), the area 2π r L under
-// a uniform scale, a chi-square test of its area sampling (uniform over (φ, z), with a control
+// scales, a chi-square test of its area sampling (uniform over (φ, z), with a control
 // that must fail), Mitsuba's own values for a tilted one, and its errors, which name file, line
 // and parameter.
 #include <gtest/gtest.h>
@@ -33,8 +33,11 @@ std::vector<CylinderCase> cases() {
                           Transform::scale(Vec3(1.5f, 1.5f, 1.5f));
   const Vec3 p0(0.2f, 0.1f, -0.3f), p1(-0.4f, 0.8f, 1.1f);
   const Vec3 base = moved.apply_point(p0), top = moved.apply_point(p1);
+  const Transform stretched = Transform::rotate(Vec3(0.3f, 1, 0.2f), 70) * Transform::scale(Vec3(1.2f, 1.2f, 2.5f));
   return {{"unit", Vec3(0, 0, 0), Vec3(0, 0, 1), 1, Transform(), Vec3(0, 0, 0), Vec3(0, 0, 1), 1, 1},
-          {"tilted and scaled", p0, p1, 0.35f, moved, base, normalize(top - base), 0.35f * 1.5f, norm(top - base)}};
+          {"tilted and scaled", p0, p1, 0.35f, moved, base, normalize(top - base), 0.35f * 1.5f, norm(top - base)},
+          {"stretched along its axis", Vec3(0, 0, 0), Vec3(0, 0, 1), 0.4f, stretched, Vec3(0, 0, 0),
+           normalize(stretched.apply_vector(Vec3(0, 0, 1))), 0.4f * 1.2f, 2.5f}};
 }
 
 // The nearest hit in (t_min, t_max) on the tube between the end planes, solved from
@@ -161,7 +164,7 @@ double area_sampling_p_value(const CylinderCase& c, bool distort) {
 }
 
 TEST(Cylinder, AreaSamplingIsUniformOverTheSurface) {
-  for (const CylinderCase& c : cases()) EXPECT_GT(area_sampling_p_value(c, false), test::sidak_significance(0.01, 2)) << c.name;
+  for (const CylinderCase& c : cases()) EXPECT_GT(area_sampling_p_value(c, false), test::sidak_significance(0.01, 3)) << c.name;
 }
 
 TEST(Cylinder, ControlANonUniformSamplerFailsTheTest) {
@@ -212,6 +215,12 @@ TEST(CylinderScene, PluginReadsMitsubasParametersAndRefusesBadOnes) {
   EXPECT_NE(e.find("p1"), std::string::npos) << e;
   e = test::build_error(with(R"(<transform name="to_world"><scale x="1" y="2" z="1"/></transform>)"));
   EXPECT_NE(e.find("to_world"), std::string::npos) << e;
+  // A scale along the axis only lengthens it, as in Mitsuba (its various_shapes test scene).
+  const auto longer = build_scene(parse_scene_description(
+      with(R"(<float name="radius" value="0.5"/><transform name="to_world"><scale x="1.5" y="1.5" z="2"/>
+        <rotate x="1" angle="-35"/></transform>)"),
+      "inline.xml"));
+  EXPECT_NEAR(longer->shapes()[0]->surface_area(), 2 * 3.14159265 * 0.75 * 2.0, 1e-4);
   e = test::build_error(with(R"(<float name="center" value="1"/>)"));  // a sphere's parameter
   EXPECT_NE(e.find("center"), std::string::npos) << e;
 }

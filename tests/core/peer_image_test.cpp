@@ -26,14 +26,7 @@
 namespace spectra {
 namespace {
 
-double rel_mse(const RgbImage& x, const RgbImage& ref) {
-  double s = 0;
-  for (size_t i = 0; i < x.pixels.size(); ++i) {
-    const double d = double(x.pixels[i]) - ref.pixels[i];
-    s += d * d / (double(ref.pixels[i]) * ref.pixels[i] + 0.01);
-  }
-  return s / x.pixels.size();
-}
+using test::rel_mse;
 
 RgbImage average(const RgbImage& a, const RgbImage& b) {
   RgbImage m = a;

@@ -159,14 +159,7 @@ std::string defocused(const std::string& integrator, int spp) {
       <bsdf type="diffuse"><spectrum name="reflectance" value="0.6"/></bsdf></shape></scene>)";
 }
 
-double rel_mse(const RgbImage& x, const RgbImage& ref) {
-  double s = 0;
-  for (size_t i = 0; i < x.pixels.size(); ++i) {
-    const double d = double(x.pixels[i]) - ref.pixels[i];
-    s += d * d / (double(ref.pixels[i]) * ref.pixels[i] + 0.01);
-  }
-  return s / x.pixels.size();
-}
+using test::rel_mse;
 
 // Two renders with seeds 1 and 2; relMSE(r1, r2) ≈ 2σ² is their noise.
 struct TwoRenders {

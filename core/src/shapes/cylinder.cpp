@@ -1,7 +1,7 @@
 // `cylinder`: Mitsuba 3's open cylinder (src/shapes/cylinder.cpp there), with its parameters
 // and conventions: the centreline from p0 to p1 of radius `radius`, no end caps, normals pointing
-// out (in with flip_normals), under a to_world that may rotate, mirror, translate and scale
-// uniformly. Traced exactly (Embree user geometry, a quadratic in double precision in the
+// out (in with flip_normals), under a to_world that may rotate, mirror, translate, scale
+// uniformly and scale along the axis. Traced exactly (Embree user geometry, a quadratic in double precision in the
 // cylinder's frame), sampled uniformly by area.
 //
 // Its frame is Mitsuba's: the axis a = (p1 − p0)/|p1 − p0| and the orthonormal basis (s, t) that
@@ -122,17 +122,22 @@ std::unique_ptr<Shape> make_cylinder_shape(Vec3 p0, Vec3 p1, float radius, bool 
   const float length = norm(d);
   if (!(length > 0)) throw std::invalid_argument("p0 and p1 must differ");
   if (!(radius > 0)) throw std::invalid_argument("radius must be positive, got " + std::to_string(radius));
-  // Mitsuba's object frame, then to_world, which must be a similarity (a uniform scale k).
+  // Mitsuba's object frame, then to_world. It may scale the section and the axis differently
+  // (Mitsuba reads the radius and the length off the scale along s and along a), but the section
+  // must stay a circle across the axis: M s and M t orthogonal and of one length, M a orthogonal
+  // to both.
   const Frame local(d / length);
   const Vec3 s = to_world.apply_vector(local.s), t = to_world.apply_vector(local.t),
              a = to_world.apply_vector(local.n);
-  const float k = norm(s);
-  if (!(k > 0) || std::fabs(norm(t) - k) > 1e-4f * k || std::fabs(norm(a) - k) > 1e-4f * k ||
-      std::fabs(dot(s, t)) > 1e-4f * k * k || std::fabs(dot(s, a)) > 1e-4f * k * k || std::fabs(dot(t, a)) > 1e-4f * k * k)
-    throw std::invalid_argument("to_world of a cylinder may rotate, mirror, translate and scale uniformly only "
-                                "(an elliptic cylinder is not a cylinder)");
-  return std::make_unique<CylinderShape>(to_world.apply_point(p0), s / k, t / k, a / k, radius * k, length * k,
-                                         flip_normals);
+  const float k = norm(s), k_axis = norm(a);
+  const float tol = 1e-4f * k;
+  if (!(k > 0 && k_axis > 0) || std::fabs(norm(t) - k) > tol || std::fabs(dot(s, t)) > tol * k ||
+      std::fabs(dot(s, a)) > tol * k_axis || std::fabs(dot(t, a)) > tol * k_axis)
+    throw std::invalid_argument("to_world of a cylinder may rotate, mirror, translate, scale uniformly and scale "
+                                "along the axis only (a section that is not a circle across the axis is not a "
+                                "cylinder)");
+  return std::make_unique<CylinderShape>(to_world.apply_point(p0), s / k, t / k, a / k_axis, radius * k,
+                                         length * k_axis, flip_normals);
 }
 
 Plugin<ShapeFactory> cylinder_shape_plugin() {
@@ -152,7 +157,8 @@ Plugin<ShapeFactory> cylinder_shape_plugin() {
            {"p1", "point", "0, 0, 1", "end of the centreline, object space; must differ from p0"},
            {"radius", "float", "1", "radius in object-space units, > 0"},
            {"flip_normals", "boolean", "false", "normals point in"},
-           {"to_world", "transform", "identity", "object to world; rotations, mirrors, translations and uniform scales"}}};
+           {"to_world", "transform", "identity",
+            "object to world; rotations, mirrors, translations, uniform scales and scales along the axis"}}};
 }
 
 }  // namespace spectra

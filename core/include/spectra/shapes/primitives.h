@@ -25,7 +25,8 @@ std::unique_ptr<Shape> make_rectangle_shape(const Transform& to_world, bool flip
                                             std::string description);
 std::unique_ptr<Shape> make_sphere_shape(Vec3 center, float radius, bool flip_normals);
 std::unique_ptr<Shape> make_disk_shape(const Transform& to_world, bool flip_normals);
-// Throws std::invalid_argument for p0 == p1, radius <= 0 or a to_world that is not a similarity.
+// Throws std::invalid_argument for p0 == p1, radius <= 0 or a to_world that does not keep the
+// section a circle across the axis.
 std::unique_ptr<Shape> make_cylinder_shape(Vec3 p0, Vec3 p1, float radius, bool flip_normals,
                                            const Transform& to_world);
 
