@@ -256,7 +256,7 @@ class ParticleTracer final : public Integrator {
       splat_if_visible(scene, ray, c, value, w, splats, stats);
       return;
     }
-    if (!e || e->delta_position) return;
+    if (!e || e->delta_position || e->delta_direction) return;
     const std::optional<CameraConnection> c = camera.connect(e->p, u_lens);
     if (!c) return;
     SurfaceInteraction at;
