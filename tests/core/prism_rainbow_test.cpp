@@ -75,7 +75,7 @@ D3 wall_point(D3 d0, double n) {
 // over the spot's cone cut by the slit, traced by Snell's law to the wall and projected by the
 // camera, each weighted as the particle tracer's splat of equal power there weighs (the camera's
 // importance times the wall's cosine towards it).
-Vec2 beam_on_film(const PerspectiveCamera& camera, double n) {
+Vec2 beam_on_film(const Camera& camera, double n) {
   const D3 axis = unit(kLeftFaceMid - kLight), across{-axis.y, axis.x, 0}, along{0, 0, 1};
   const double r = std::tan(kCutoffRad);
   double sum = 0, sx = 0, sy = 0;
