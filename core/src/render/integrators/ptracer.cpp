@@ -4,21 +4,11 @@
 // emitter itself) is joined to the pinhole by a shadow ray and splats its contribution where it
 // lands on the film (Veach 1997 §10.2, "light tracing"; pbrt-v4's BDPT with t = 1).
 //
-// Transport is of importance, not radiance, so the BSDF is used in its adjoint form
-// (Veach 1997 ch. 5):
-//  - The BSDFs sample a direction on the light side of a vertex given the camera side. A light
-//    path knows its light side and samples the camera side, so it asks them with the roles swapped
-//    and corrects what differs. Reflection is symmetric. Refraction is not: the radiance BSDF
-//    scales by 1/η² for the relative index η = η_t/η_i it crosses (Veach §5.2, eq. 5.11; the
-//    BSDFs' sample weight carries that factor), while importance crosses unscaled (the flux a
-//    particle carries is only split by Fresnel), so the sample weight is multiplied by η².
-//  - Shading normals make every BSDF non-symmetric (Veach §5.3, eq. 5.19; pbrt-v4's
-//    CorrectShadingNormal): the BSDFs' cosine is the shading normal's, the geometry's is the
-//    true one, so a light path's step from ωo (towards the light) to ωi gains
-//    |ωo·ns| |ωi·ng| / (|ωo·ng| |ωi·ns|).
-//  - At a connection the BSDF is evaluated with its own roles (camera side ωc, light side ωo),
-//    f(ωc, ωo)|ωo·ns|, which is the radiance BSDF and needs no η² correction; the geometry gives
-//    |ωc·ng| at the vertex and the shading-normal correction 1/|ωo·ng|.
+// Transport is of importance, not radiance, so the BSDF is used in its adjoint form at each
+// scattering vertex (light_paths.h: Veach's η² and shading-normal corrections). At a connection
+// the BSDF is evaluated with its own roles (camera side ωc, light side ωo), f(ωc, ωo)|ωo·ns|,
+// which is the radiance BSDF and needs no η² correction; the geometry gives |ωc·ng| at the vertex
+// and the shading-normal correction 1/|ωo·ng|.
 //
 // Hero wavelengths are carried throughout; a dispersive refraction terminates the secondaries as
 // in the path integrator (the BSDF does that in its sample call). Each path has N = spp × pixels
@@ -35,6 +25,7 @@
 #include <string>
 
 #include "render/integrators/depth_parameters.h"
+#include "render/integrators/light_paths.h"
 #include "render/integrators/particle_blocks.h"
 #include "render/integrators/path_terms.h"
 #include "spectra/render/integrator.h"
@@ -47,34 +38,10 @@ namespace spectra {
 
 namespace {
 
-BoundingSphere bounding_sphere(const RenderScene& scene) {
-  Bounds3 b;
-  for (const auto& shape : scene.shapes()) {
-    const Bounds3 s = shape->bounds();
-    b.expand(s.lo);
-    b.expand(s.hi);
-  }
-  BoundingSphere sphere;
-  if (scene.shapes().empty()) return sphere;
-  sphere.center = (b.lo + b.hi) * 0.5f;
-  // A little larger, so that rays from the bounding disk do not start on the outermost surface.
-  sphere.radius = norm(b.hi - b.lo) * 0.5f * 1.001f + 1e-4f;
-  return sphere;
-}
-
 // Where a block of light paths puts its splats, prepared by the film they are for.
 struct Splats {
   const SplatFilm& film;
   std::vector<PreparedSplat>& list;
-};
-
-// What a light path carries from vertex to vertex.
-struct Particle {
-  Ray ray;
-  SampledSpectrum beta;  // flux: the emitted weight over the choice pdf, times the scattering weights
-  SampledSpectrum throughput{1.0f};  // the scattering weights alone, for Russian roulette
-  const Spectrum* medium_sigma_a = nullptr;  // as PathState's in path.cpp
-  int segments = 1;  // from the emitter to the vertex the ray will find
 };
 
 class ParticleTracer final : public Integrator {
@@ -166,51 +133,15 @@ class ParticleTracer final : public Integrator {
     while (true) {
       const std::optional<SurfaceInteraction> si = scene.intersect(p.ray);
       ++stats.rays;
-      if (p.medium_sigma_a) {
-        p.beta *= transmittance(*p.medium_sigma_a, w, si ? norm(si->p - p.ray.o) : std::numeric_limits<float>::infinity());
-        if (p.beta.is_black()) return;
-      }
-      if (!si || !si->shape->bsdf) return;
+      if (!attenuate_particle(p, si, w) || !si || !si->shape->bsdf) return;
       const Bsdf& bsdf = *si->shape->bsdf;
       const Vec3 wo_world = -p.ray.d;
       const Vec3 wo = si->shading.to_local(wo_world);
       if (bsdf.has_smooth()) connect_vertex(scene, *si, bsdf, p, wo_world, wo, w, splats, stats);
       // The next vertex's connection would make a path of segments + 2.
       if (p.segments + 2 > max_depth_) return;
-      const float u_lobe = sampler.get_1d();
-      const Vec2 u2 = sampler.get_2d();
-      const bool was_terminated = w.secondary_terminated();
-      const std::optional<BsdfSample> bs = bsdf.sample(*si, wo, u_lobe, u2, w);
-      if (!bs || !(bs->pdf > 0)) return;
-      if (!was_terminated && w.secondary_terminated()) ++stats.secondary_terminated;
-      const Vec3 wi_world = si->shading.to_world(bs->wo);
-      SampledSpectrum weight = bs->weight;
-      if (bs->lobe & (kBsdfDeltaTransmission | kBsdfGlossyTransmission | kBsdfDiffuseTransmission))
-        weight *= bs->eta * bs->eta;
-      weight *= shading_normal_correction(*si, wo_world, wi_world);
-      p.beta *= weight;
-      p.throughput *= weight;
-      if ((bs->lobe & (kBsdfDeltaTransmission | kBsdfGlossyTransmission)) && bsdf.interior_sigma_a())
-        p.medium_sigma_a = cos_theta(bs->wo) < 0 ? bsdf.interior_sigma_a() : nullptr;
-      p.ray = si->spawn(wi_world);
-      ++p.segments;
-      const float q_max = p.throughput.max_value();
-      if (!(q_max > 0)) return;
-      if (p.segments + 1 > rr_depth_) {
-        const float q = std::min(q_max, 0.95f);
-        if (sampler.get_1d() >= q) return;
-        p.beta *= 1.0f / q;
-        p.throughput *= 1.0f / q;
-      }
+      if (!scatter_particle(*si, bsdf, wo_world, wo, rr_depth_, sampler, w, p, stats)) return;
     }
-  }
-
-  // Veach 1997 eq. 5.19 for the step from wo (towards the light) to wi (the sampled direction),
-  // both in world space; 0 where a direction grazes the true surface.
-  static float shading_normal_correction(const SurfaceInteraction& si, Vec3 wo, Vec3 wi) {
-    const float num = std::fabs(dot(wo, si.shading.n)) * std::fabs(dot(wi, si.n_geo));
-    const float den = std::fabs(dot(wo, si.n_geo)) * std::fabs(dot(wi, si.shading.n));
-    return den > 0 ? num / den : 0.0f;
   }
 
   // The light path so far, ending at `si` and turned towards the camera.
