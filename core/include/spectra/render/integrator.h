@@ -75,4 +75,21 @@ std::unique_ptr<Integrator> make_direct_integrator(int emitter_samples, int bsdf
 std::unique_ptr<Integrator> make_ptracer_integrator(int max_depth, int rr_depth, bool hide_emitters,
                                                     int samples_per_pass);
 
+// `sppm`: stochastic progressive photon mapping (Hachisuka & Jensen 2009, as pbrt-v4's), for
+// caustics seen through glass or in mirrors (core/src/render/integrators/sppm.cpp, which states
+// its estimator). Counts −1 take their defaults (one photon per pixel; the sampler's sample
+// count of iterations); initial_radius 0 is derived from the scene.
+// | parameter | type | default | meaning |
+// |-----------|------|---------|---------|
+// | photons_per_iteration | integer | -1 | photons traced per iteration; -1: one per pixel |
+// | iterations | integer | -1 | camera and photon passes; -1: the sampler's sample_count |
+// | initial_radius | float | 0 | gather radius each pixel starts with, scene units; 0: derived |
+// | max_depth | integer | -1 | longest path in segments, light to camera; -1: no limit |
+// | rr_depth  | integer | 5  | path length from which Russian roulette may end paths |
+// | alpha     | float   | 2/3 | fraction of each iteration's photons kept as the radius shrinks |
+//
+//   <integrator type="sppm"><integer name="photons_per_iteration" value="200000"/></integrator>
+std::unique_ptr<Integrator> make_sppm_integrator(int64_t photons_per_iteration, int64_t iterations,
+                                                 float initial_radius, int max_depth, int rr_depth, float alpha);
+
 }  // namespace spectra

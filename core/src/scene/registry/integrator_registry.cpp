@@ -7,6 +7,7 @@ namespace spectra {
 Plugin<IntegratorFactory> path_integrator_plugin();
 Plugin<IntegratorFactory> direct_integrator_plugin();
 Plugin<IntegratorFactory> ptracer_integrator_plugin();
+Plugin<IntegratorFactory> sppm_integrator_plugin();
 Plugin<IntegratorFactory> moment_integrator_plugin();
 
 const PluginRegistry<IntegratorFactory>& integrator_plugins() {
@@ -14,6 +15,7 @@ const PluginRegistry<IntegratorFactory>& integrator_plugins() {
       path_integrator_plugin(),
       direct_integrator_plugin(),
       ptracer_integrator_plugin(),
+      sppm_integrator_plugin(),
       moment_integrator_plugin()});
   return registry;
 }
