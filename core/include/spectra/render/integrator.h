@@ -78,7 +78,8 @@ std::unique_ptr<Integrator> make_ptracer_integrator(int max_depth, int rr_depth,
 // `sppm`: stochastic progressive photon mapping (Hachisuka & Jensen 2009, as pbrt-v4's), for
 // caustics seen through glass or in mirrors (core/src/render/integrators/sppm.cpp, which states
 // its estimator). Counts −1 take their defaults (one photon per pixel; the sampler's sample
-// count of iterations); initial_radius 0 is derived from the scene.
+// count of iterations); initial_radius 0 is derived per pixel from the scene (two pixel
+// footprints at its first visible point).
 // | parameter | type | default | meaning |
 // |-----------|------|---------|---------|
 // | photons_per_iteration | integer | -1 | photons traced per iteration; -1: one per pixel |

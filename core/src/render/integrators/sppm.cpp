@@ -106,17 +106,21 @@ float pass_wavelength_u(uint64_t iteration, uint64_t seed) {
   return std::min(float(u - std::floor(u)), 1.0f - 0x1p-24f);
 }
 
-// Two pixel footprints at the distance of the scene's bounding-sphere centre from the camera (or
-// at its radius, if larger): a radius that starts a few pixels wide in any scene's units.
-float derived_initial_radius(const RenderScene& scene, const BoundingSphere& sphere) {
+// The angle between the camera rays of neighbouring pixels at the film's centre, radians.
+float pixel_angle(const RenderScene& scene) {
   const PerspectiveCamera& camera = *scene.camera;
   const float w = float(scene.film.width), h = float(scene.film.height);
   const Vec3 d0 = normalize(camera.generate_ray(Vec2(0.5f * w, 0.5f * h)).d);
   const Vec3 d1 = normalize(camera.generate_ray(Vec2(0.5f * w + 1, 0.5f * h)).d);
-  const float pixel_angle = std::acos(std::clamp(dot(d0, d1), -1.0f, 1.0f));
-  const float distance = std::max(norm(sphere.center - camera.position()), sphere.radius);
-  const float r = 2.0f * pixel_angle * distance;
-  return r > 0 && std::isfinite(r) ? r : 1e-3f;
+  return std::acos(std::clamp(dot(d0, d1), -1.0f, 1.0f));
+}
+
+// The derived initial radius: two pixel footprints at the visible point's distance along its
+// camera path, a few pixels wide in any scene's units (pbrt-v4 asks for a radius in scene units,
+// which no default fits every scene). A pixel keeps the radius of its first visible point.
+float derived_radius(float pixel_angle, const VisiblePoint& vp) {
+  const float r = 2.0f * pixel_angle * vp.distance;
+  return r > 0 && std::isfinite(r) ? r : 1e-4f * (1.0f + norm(vp.si.p));
 }
 
 // Records a photon path leaves, at most, for the memory estimate: Russian roulette (survival at
@@ -245,10 +249,10 @@ bool SppmIntegrator::render_image(const RenderScene& scene, const RenderSettings
   photon_settings.seed = splitmix64(sampler_settings.seed ^ 0x5350504d);  // "SPPM": streams apart from the camera's
   const std::unique_ptr<Sampler> photon_prototype = make_sampler(photon_settings);
   const BoundingSphere sphere = bounding_sphere(scene);
-  const float r0 = params_.initial_radius > 0 ? params_.initial_radius : derived_initial_radius(scene, sphere);
+  const float footprint_angle = pixel_angle(scene);
 
   std::vector<SppmPixel> pixel_state(pixels);
-  for (SppmPixel& px : pixel_state) px.radius = r0;
+  for (SppmPixel& px : pixel_state) px.radius = params_.initial_radius;
   const int tiles_x = (width + kTileSide - 1) / kTileSide, tiles_y = (height + kTileSide - 1) / kTileSide;
   const uint64_t tiles = uint64_t(tiles_x) * uint64_t(tiles_y);
   const uint64_t rounds = (per_iteration + kPhotonsPerRound - 1) / kPhotonsPerRound;
@@ -333,8 +337,11 @@ bool SppmIntegrator::render_image(const RenderScene& scene, const RenderSettings
       const SampledWavelengths pass = SampledWavelengths::sample(pass_wavelength_u(iteration, sampler_settings.seed));
       camera_pass(iteration, pass);
       float max_radius = 0;
-      for (const SppmPixel& px : pixel_state)
-        if (px.vp.bsdf) max_radius = std::max(max_radius, px.radius);
+      for (SppmPixel& px : pixel_state) {
+        if (!px.vp.bsdf) continue;
+        if (px.radius == 0) px.radius = derived_radius(footprint_angle, px.vp);
+        max_radius = std::max(max_radius, px.radius);
+      }
       for (uint64_t first = 0; first < per_iteration && !cancelled(); first += kPhotonsPerRound) {
         const uint64_t last = std::min(per_iteration, first + kPhotonsPerRound);
         if (max_radius > 0) {
@@ -371,7 +378,8 @@ bool SppmIntegrator::render_image(const RenderScene& scene, const RenderSettings
       const SppmPixel& px = pixel_state[i];
       const double area = M_PI * double(px.radius) * double(px.radius);
       Vec3 xyz;
-      for (int c = 0; c < 3; ++c) xyz[c] = float(px.ld[c] / double(iterations_done) + px.tau[c] / (emitted * area));
+      for (int c = 0; c < 3; ++c)
+        xyz[c] = float(px.ld[c] / double(iterations_done) + (area > 0 ? px.tau[c] / (emitted * area) : 0.0));
       out.image.set(int(i % size_t(width)), int(i / size_t(width)), cie::xyz_to_linear_srgb(xyz));
     }
   }
@@ -439,7 +447,7 @@ Plugin<IntegratorFactory> sppm_integrator_plugin() {
             "camera and photon passes; -1: the sampler's sample_count (which --spp sets)"},
            {"initial_radius", "float", "0",
             "gather radius every pixel starts with, scene units; 0: two pixel footprints at the distance of the "
-            "scene's bounding-sphere centre (or its radius, if larger)"},
+            "pixel's first visible point along its camera path"},
            {"max_depth", "integer", "-1", "longest path in segments, light to camera; -1: no limit"},
            {"rr_depth", "integer", "5", "path length from which Russian roulette may end camera paths and photons"},
            {"alpha", "float", "0.6667", "fraction of each iteration's photons kept as the radius shrinks, in (0, 1]"}}};

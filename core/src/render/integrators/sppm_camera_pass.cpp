@@ -69,6 +69,7 @@ void trace_camera_path(const RenderScene& scene, const SppmParameters& params, V
   c.ray = scene.camera->generate_ray(film_pos);
   c.prev_p = c.ray.o;
   pixel.vp.bsdf = nullptr;
+  float distance = 0;
   for (int depth = 1;; ++depth) {
     const std::optional<SurfaceInteraction> si = scene.intersect(c.ray);
     ++stats.rays;
@@ -78,6 +79,7 @@ void trace_camera_path(const RenderScene& scene, const SppmParameters& params, V
     }
     add_emission(scene, si, w, c);
     if (!si || depth >= max_depth || !si->shape->bsdf) break;
+    distance += norm(si->p - c.ray.o);
     const Bsdf& bsdf = *si->shape->bsdf;
     const Vec3 wi = si->shading.to_local(-c.ray.d);
     // Drawn in a fixed order whatever happens, so that each keeps its sampler dimension.
@@ -93,7 +95,7 @@ void trace_camera_path(const RenderScene& scene, const SppmParameters& params, V
     }
     if (bsdf.flags() & kDiffuseLobes) {
       if (ls) add_light_sample(scene, *si, *ls, bsdf.eval(*si, wi, wo_light, w), 0, true, w, c, stats);
-      if (depth + 2 <= max_depth) pixel.vp = {*si, &bsdf, wi, c.beta, depth, w.secondary_terminated()};
+      if (depth + 2 <= max_depth) pixel.vp = {*si, &bsdf, wi, c.beta, depth, distance, w.secondary_terminated()};
       break;
     }
     const bool was_terminated = w.secondary_terminated();

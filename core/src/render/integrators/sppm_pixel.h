@@ -14,7 +14,7 @@ namespace spectra {
 struct SppmParameters {
   int64_t photons_per_iteration = -1;  // −1: one per pixel
   int64_t iterations = -1;             // −1: the sampler's sample count
-  float initial_radius = 0;            // scene units; 0: derived from the scene (sppm.cpp)
+  float initial_radius = 0;            // scene units; 0: derived per pixel (sppm.cpp)
   int max_depth = -1;                  // −1: no limit (path length in segments, light to camera)
   int rr_depth = 5;
   float alpha = 2.0f / 3.0f;
@@ -34,6 +34,7 @@ struct VisiblePoint {
   Vec3 wi;                     // towards the camera, shading frame
   SampledSpectrum beta;        // the camera path's throughput at the pass's wavelengths
   int depth = 0;               // camera segments from the pinhole to here
+  float distance = 0;          // length of the camera path from the pinhole to here, scene units
   bool terminated = false;     // the camera path dropped its secondary wavelengths
 };
 
@@ -45,7 +46,7 @@ struct SppmPixel {
   Xyz tau{};            // accumulated flux, rescaled to the current radius
   double n = 0;         // accumulated photon count N
   uint64_t m = 0;       // photons gathered this iteration M
-  float radius = 0;
+  float radius = 0;     // 0 until derived (initial_radius 0): at the first visible point
   int64_t invalid = 0;  // NaN/Inf contributions dropped this iteration
 };
 
