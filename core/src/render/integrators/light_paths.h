@@ -15,8 +15,12 @@
 //    CorrectShadingNormal): the BSDFs' cosine is the shading normal's, the geometry's is the
 //    true one, so a light path's step from ωo (towards the light) to ωi gains
 //    |ωo·ns| |ωi·ng| / (|ωo·ng| |ωi·ns|).
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <optional>
 
+#include "render/integrators/path_terms.h"
 #include "spectra/bsdfs/bsdf.h"
 #include "spectra/color/spectrum.h"
 #include "spectra/emitters/emitted_ray.h"
@@ -41,18 +45,55 @@ struct Particle {
 
 // Veach 1997 eq. 5.19 for the step from wo (towards the light) to wi (the sampled direction),
 // both in world space; 0 where a direction grazes the true surface.
-float shading_normal_correction(const SurfaceInteraction& si, Vec3 wo, Vec3 wi);
+inline float shading_normal_correction(const SurfaceInteraction& si, Vec3 wo, Vec3 wi) {
+  const float num = std::fabs(dot(wo, si.shading.n)) * std::fabs(dot(wi, si.n_geo));
+  const float den = std::fabs(dot(wo, si.n_geo)) * std::fabs(dot(wi, si.shading.n));
+  return den > 0 ? num / den : 0.0f;
+}
 
 // Beer–Lambert attenuation of `p` along its last ray, which found `si` (or escaped), inside the
 // absorbing medium it is in, if any. False when nothing is left.
-bool attenuate_particle(Particle& p, const std::optional<SurfaceInteraction>& si, const SampledWavelengths& w);
+inline bool attenuate_particle(Particle& p, const std::optional<SurfaceInteraction>& si, const SampledWavelengths& w) {
+  if (!p.medium_sigma_a) return true;
+  p.beta *= transmittance(*p.medium_sigma_a, w, si ? norm(si->p - p.ray.o) : std::numeric_limits<float>::infinity());
+  return !p.beta.is_black();
+}
 
 // Moves `p` on from `si` (whose BSDF is `bsdf`, reached along −wo_world, wo in the shading
 // frame) along a direction the BSDF samples, with the adjoint's corrections above and Russian
 // roulette from path length rr_depth (the survival probability the throughput, at most 0.95).
 // Draws the lobe number, the direction and, past rr_depth, the roulette number, in that order.
 // False when the path ends there.
-bool scatter_particle(const SurfaceInteraction& si, const Bsdf& bsdf, Vec3 wo_world, Vec3 wo, int rr_depth,
-                      Sampler& sampler, SampledWavelengths& w, Particle& p, PathStats& stats);
+// Inline, as the loop it came from in ptracer.cpp was: out of line the compiler contracts the
+// flux products differently (-march=native), and ptracer's golden image would change in its last bits.
+inline bool scatter_particle(const SurfaceInteraction& si, const Bsdf& bsdf, Vec3 wo_world, Vec3 wo, int rr_depth,
+                             Sampler& sampler, SampledWavelengths& w, Particle& p, PathStats& stats) {
+  const float u_lobe = sampler.get_1d();
+  const Vec2 u2 = sampler.get_2d();
+  const bool was_terminated = w.secondary_terminated();
+  const std::optional<BsdfSample> bs = bsdf.sample(si, wo, u_lobe, u2, w);
+  if (!bs || !(bs->pdf > 0)) return false;
+  if (!was_terminated && w.secondary_terminated()) ++stats.secondary_terminated;
+  const Vec3 wi_world = si.shading.to_world(bs->wo);
+  SampledSpectrum weight = bs->weight;
+  if (bs->lobe & (kBsdfDeltaTransmission | kBsdfGlossyTransmission | kBsdfDiffuseTransmission))
+    weight *= bs->eta * bs->eta;
+  weight *= shading_normal_correction(si, wo_world, wi_world);
+  p.beta *= weight;
+  p.throughput *= weight;
+  if ((bs->lobe & (kBsdfDeltaTransmission | kBsdfGlossyTransmission)) && bsdf.interior_sigma_a())
+    p.medium_sigma_a = cos_theta(bs->wo) < 0 ? bsdf.interior_sigma_a() : nullptr;
+  p.ray = si.spawn(wi_world);
+  ++p.segments;
+  const float q_max = p.throughput.max_value();
+  if (!(q_max > 0)) return false;
+  if (p.segments + 1 > rr_depth) {
+    const float q = std::min(q_max, 0.95f);
+    if (sampler.get_1d() >= q) return false;
+    p.beta *= 1.0f / q;
+    p.throughput *= 1.0f / q;
+  }
+  return true;
+}
 
 }  // namespace spectra
