@@ -2,7 +2,7 @@
 # (scene_builder_test.cpp for core/src/render/scene_builder.cpp) or, when it checks a property across
 # files, after that property (bsdf_reciprocity_test, showcase_golden_test).
 set(SPECTRA_SLOW_TESTS cbox_regression_test showcase_scenes_test showcase_golden_test peer_image_test
-    flat_film_render_test one_pass_sweep_test ptracer_cbox_test)
+    flat_film_render_test one_pass_sweep_test ptracer_cbox_test sppm_convergence_test)
 file(GLOB SPECTRA_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.cpp)
 foreach(_src ${SPECTRA_CORE_TESTS})
   get_filename_component(_name ${_src} NAME_WE)
