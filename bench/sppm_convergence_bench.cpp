@@ -74,6 +74,7 @@ Run render_with(const std::string& scene_path, std::map<std::string, std::string
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // rows as they come, also into a file
   std::string scene = "tests/data/scenes/glass_pane_caustic.xml";  // from the repository root
   std::string width = "160", height = "120", photons = "40000";
   int from = 4, to = 256, ref = 2048, threads = 2;

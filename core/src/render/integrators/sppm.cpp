@@ -450,7 +450,7 @@ Plugin<IntegratorFactory> sppm_integrator_plugin() {
             "pixel's first visible point along its camera path"},
            {"max_depth", "integer", "-1", "longest path in segments, light to camera; -1: no limit"},
            {"rr_depth", "integer", "5", "path length from which Russian roulette may end camera paths and photons"},
-           {"alpha", "float", "0.6667", "fraction of each iteration's photons kept as the radius shrinks, in (0, 1]"}}};
+           {"alpha", "float", "2/3", "fraction of each iteration's photons kept as the radius shrinks, in (0, 1]"}}};
 }
 
 }  // namespace spectra
