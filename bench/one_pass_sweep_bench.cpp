@@ -24,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_timing.h"
 #include "rel_mse.h"
 #include "spectra/render/image.h"
 #include "spectra/render/one_pass_sweep.h"
@@ -106,29 +107,16 @@ Args parse(int argc, char** argv) {
   return a;
 }
 
-double cpu_seconds() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
-}
-
-std::string loadavg() {
-  std::ifstream in("/proc/loadavg");
-  std::string a, b, c;
-  in >> a >> b >> c;
-  return a + " " + b + " " + c;
-}
-
 struct Timed {
   double wall = 0, cpu = 0;
 };
 
 template <class F>
 Timed timed(F&& f) {
-  const double c0 = cpu_seconds();
+  const double c0 = bench::process_cpu_seconds();
   const auto t0 = Clock::now();
   f();
-  return {std::chrono::duration<double>(Clock::now() - t0).count(), cpu_seconds() - c0};
+  return {std::chrono::duration<double>(Clock::now() - t0).count(), bench::process_cpu_seconds() - c0};
 }
 
 SceneDescription point(const Args& a, const std::string& value) {
@@ -169,7 +157,7 @@ int main(int argc, char** argv) {
               a.values.front().c_str(), a.values.back().c_str(), a.spp, a.threads);
 
   // Time, side by side: one point alone, the one-pass sweep, one point alone again.
-  const std::string load_before = loadavg();
+  const std::string load_before = bench::load_averages();
   RenderSettings settings;
   settings.spp = a.spp;
   settings.seed = 1;
@@ -185,7 +173,7 @@ int main(int argc, char** argv) {
     if (s.decision().one_pass) swept = s.render(settings);
   });
   const Timed alone2 = timed([&] { render_alone(a, middle, a.spp, 1); });
-  const std::string load_after = loadavg();
+  const std::string load_after = bench::load_averages();
   std::printf("%s\n", decision.c_str());
   if (swept.empty()) return 1;
   const Timed alone = alone1.wall < alone2.wall ? alone1 : alone2;

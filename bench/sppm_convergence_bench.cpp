@@ -12,8 +12,6 @@
 //
 //   build-h/bench/sppm_convergence_bench [SCENE] [--width 160 --height 120] [--photons 40000]
 //                                        [--from 4 --to 256] [--ref 2048] [--threads 2]
-#include <sys/resource.h>
-
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -23,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_timing.h"
 #include "rel_mse.h"
 #include "spectra/render/render.h"
 #include "spectra/render/render_scene.h"
@@ -32,19 +31,6 @@
 using namespace spectra;
 
 namespace {
-
-double cpu_seconds() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
-}
-
-std::string load_average() {
-  std::ifstream f("/proc/loadavg");
-  std::string one;
-  f >> one;
-  return one.empty() ? "?" : one;
-}
 
 struct Run {
   RgbImage image;
@@ -60,12 +46,12 @@ Run render_with(const std::string& scene_path, std::map<std::string, std::string
   settings.seed = seed;
   settings.threads = threads;
   Run run;
-  run.load_before = load_average();
-  const double cpu0 = cpu_seconds();
+  run.load_before = bench::load_averages();
+  const double cpu0 = bench::process_cpu_seconds();
   const auto t0 = std::chrono::steady_clock::now();
   RenderResult r = render(*scene, settings);
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  run.cpu_per_wall = (cpu_seconds() - cpu0) / run.seconds;
+  run.cpu_per_wall = (bench::process_cpu_seconds() - cpu0) / run.seconds;
   if (r.stats.invalid_samples != 0) std::printf("warning: %lld NaN/Inf contributions\n", (long long)r.stats.invalid_samples);
   run.image = std::move(r.image);
   return run;

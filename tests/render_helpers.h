@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "spectra/color/cie.h"
 #include "spectra/render/image.h"
 #include "spectra/render/render.h"
 #include "spectra/render/scene_builder.h"
@@ -50,6 +51,15 @@ inline std::string sphere_scene_with(const std::string& bsdf_xml) {
          "<integer name=\"height\" value=\"4\"/></film></sensor>\n"
          "<shape type=\"sphere\">\n" +
          bsdf_xml + "\n</shape></scene>";
+}
+
+// Luminance Y of a linear sRGB colour, and its mean over an image.
+inline double luminance_of(Vec3 rgb) { return cie::linear_srgb_to_xyz(rgb).y; }
+inline double mean_luminance(const RgbImage& image) {
+  double sum = 0;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) sum += luminance_of(image.at(x, y));
+  return sum / (double(image.width) * image.height);
 }
 
 inline double mean_channel(const RgbImage& img, int c) {

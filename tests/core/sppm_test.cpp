@@ -19,14 +19,8 @@
 namespace spectra {
 namespace {
 
-double luminance_of(Vec3 rgb) { return cie::linear_srgb_to_xyz(rgb).y; }
-
-double mean_luminance(const RgbImage& image) {
-  double sum = 0;
-  for (int y = 0; y < image.height; ++y)
-    for (int x = 0; x < image.width; ++x) sum += luminance_of(image.at(x, y));
-  return sum / (double(image.width) * image.height);
-}
+using test::luminance_of;
+using test::mean_luminance;
 
 std::string camera(const std::string& fov, const std::string& origin, const std::string& target,
                    const std::string& up, int spp, int side = 16) {

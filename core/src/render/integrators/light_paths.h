@@ -59,6 +59,17 @@ inline bool attenuate_particle(Particle& p, const std::optional<SurfaceInteracti
   return !p.beta.is_black();
 }
 
+// The vertex the particle's ray finds next, when it is one that scatters: attenuates `p` by its
+// medium on the way (attenuate_particle) and counts the ray; none when the particle escapes,
+// is absorbed or meets a surface without a BSDF.
+inline std::optional<SurfaceInteraction> next_scattering_vertex(const RenderScene& scene, Particle& p,
+                                                              const SampledWavelengths& w, PathStats& stats) {
+  std::optional<SurfaceInteraction> si = scene.intersect(p.ray);
+  ++stats.rays;
+  if (!attenuate_particle(p, si, w) || !si || !si->shape->bsdf) return std::nullopt;
+  return si;
+}
+
 // Moves `p` on from `si` (whose BSDF is `bsdf`, reached along −wo_world, wo in the shading
 // frame) along a direction the BSDF samples, with the adjoint's corrections above and Russian
 // roulette from path length rr_depth (the survival probability the throughput, at most 0.95).

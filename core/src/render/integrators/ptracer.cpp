@@ -131,9 +131,8 @@ class ParticleTracer final : public Integrator {
     p.ray = e->ray;
     p.beta = e->weight * (1.0f / choice_pdf);
     while (true) {
-      const std::optional<SurfaceInteraction> si = scene.intersect(p.ray);
-      ++stats.rays;
-      if (!attenuate_particle(p, si, w) || !si || !si->shape->bsdf) return;
+      const std::optional<SurfaceInteraction> si = next_scattering_vertex(scene, p, w, stats);
+      if (!si) return;
       const Bsdf& bsdf = *si->shape->bsdf;
       const Vec3 wo_world = -p.ray.d;
       const Vec3 wo = si->shading.to_local(wo_world);

@@ -416,14 +416,8 @@ int64_t count_or_default(const SceneNode& node, const std::string& name, const s
 
 std::unique_ptr<Integrator> make_sppm_integrator(int64_t photons_per_iteration, int64_t iterations,
                                                  float initial_radius, int max_depth, int rr_depth, float alpha) {
-  SppmParameters p;
-  p.photons_per_iteration = photons_per_iteration;
-  p.iterations = iterations;
-  p.initial_radius = initial_radius;
-  p.max_depth = max_depth;
-  p.rr_depth = rr_depth;
-  p.alpha = alpha;
-  return std::make_unique<SppmIntegrator>(p);
+  return std::make_unique<SppmIntegrator>(
+      SppmParameters{photons_per_iteration, iterations, initial_radius, max_depth, rr_depth, alpha});
 }
 
 Plugin<IntegratorFactory> sppm_integrator_plugin() {

@@ -25,9 +25,8 @@ void trace_photon(const RenderScene& scene, const BoundingSphere& sphere, const 
   p.ray = e->ray;
   p.beta = e->weight * float(n);
   while (true) {
-    const std::optional<SurfaceInteraction> si = scene.intersect(p.ray);
-    ++stats.rays;
-    if (!attenuate_particle(p, si, w) || !si || !si->shape->bsdf) return;
+    const std::optional<SurfaceInteraction> si = next_scattering_vertex(scene, p, w, stats);
+    if (!si) return;
     const Bsdf& bsdf = *si->shape->bsdf;
     const Vec3 wo_world = -p.ray.d;
     if (bsdf.has_smooth() && p.segments >= 2) {
