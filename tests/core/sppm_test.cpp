@@ -205,5 +205,24 @@ TEST(SppmScene, AFilmTooLargeForTheMemoryLimitIsRefusedBeforeRendering) {
   }
 }
 
+TEST(SppmScene, PhotonPathsTooLongForTheMemoryLimitAreRefusedNamingTheDepths) {
+  // Russian roulette from path length 100000 on: the photon grid's estimate is 2^17 photons of
+  // up to 100020 records each.
+  const auto scene = build_scene(parse_scene_description(enclosure(sppm(integer("rr_depth", 100000) + integer("photons_per_iteration", 200000)), 1), "inline.xml"));
+  try {
+    render(*scene, {});
+    ADD_FAILURE() << "rr_depth 100000 was accepted";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("rr_depth"), std::string::npos) << e.what();
+  }
+  // max_depth bounds the records as well, and makes the same rr_depth renderable.
+  EXPECT_NO_THROW(render(*build_scene(parse_scene_description(
+                             enclosure(sppm(integer("rr_depth", 100000) + integer("max_depth", 3) +
+                                            integer("photons_per_iteration", 200000)),
+                                       1),
+                             "inline.xml")),
+                         {}));
+}
+
 }  // namespace
 }  // namespace spectra

@@ -222,13 +222,15 @@ void SppmIntegrator::check_renderable(const RenderScene& scene, uint64_t pixels,
     throw SceneError("the sppm integrator writes no spectral bins (the film asks for " +
                      std::to_string(scene.film.spectral_bins) + "); render them with `path` or `ptracer`");
   const uint64_t round = std::min(per_iteration, kPhotonsPerRound);
-  const uint64_t bytes =
-      pixels * sizeof(SppmPixel) + PhotonGrid::bytes_for(size_t(round * records_per_photon_bound(params_)));
-  if (bytes > kMaxBytes)
-    throw SceneError("the sppm integrator would need about " + std::to_string(bytes >> 20) + " MiB for the " +
+  const uint64_t records = round * records_per_photon_bound(params_);
+  const uint64_t pixel_bytes = pixels * sizeof(SppmPixel), grid_bytes = PhotonGrid::bytes_for(size_t(records));
+  if (pixel_bytes + grid_bytes > kMaxBytes)
+    throw SceneError("the sppm integrator would need about " + std::to_string(pixel_bytes >> 20) + " MiB for the " +
                      std::to_string(scene.film.width) + "x" + std::to_string(scene.film.height) +
-                     " film's visible points and its photon grid, more than its limit of " +
-                     std::to_string(kMaxBytes >> 20) + " MiB; render fewer pixels");
+                     " film's visible points and " + std::to_string(grid_bytes >> 20) +
+                     " MiB for a photon grid of " + std::to_string(round) + " photons' records (max_depth and "
+                     "rr_depth bound their number), more than its limit of " +
+                     std::to_string(kMaxBytes >> 20) + " MiB; render fewer pixels or lower max_depth or rr_depth");
 }
 
 bool SppmIntegrator::render_image(const RenderScene& scene, const RenderSettings& settings,
@@ -328,6 +330,7 @@ bool SppmIntegrator::render_image(const RenderScene& scene, const RenderSettings
     hero.terminate_secondary();
     const cie::XyzFromSamples all(pass), hero_only(hero);
     tbb::parallel_for(tbb::blocked_range<size_t>(0, pixel_state.size(), 256), [&](const tbb::blocked_range<size_t>& r) {
+      if (cancelled()) return;
       for (size_t i = r.begin(); i != r.end(); ++i) gather(grid, params_, pass, all, hero_only, pixel_state[i]);
     });
   };

@@ -1,0 +1,91 @@
+// The render service with the `sppm` integrator, whose whole image is one call (it makes its
+// iterations itself): a job's time budget and CancelJob stop it inside its passes, well before
+// the point's work is done, and a short job succeeds with an image.
+#include <string>
+
+#include "service_fixture.h"
+
+namespace spectra::service::test {
+namespace {
+
+// A camera inside an emitting diffuse sphere, rendered by sppm: `iterations` of 100,000 photons on
+// 32 × 32 pixels (4 camera tiles and 98 photon blocks an iteration).
+v1::SubmitSweepRequest sppm_request(int iterations) {
+  v1::SubmitSweepRequest r;
+  r.set_scene_name("sppm_enclosure.xml");
+  r.set_scene_xml(R"(<scene version="3.0.0">
+  <integrator type="sppm"><integer name="photons_per_iteration" value="100000"/>
+    <integer name="iterations" value=")" + std::to_string(iterations) + R"("/></integrator>
+  <sensor type="perspective"><float name="fov" value="60"/>
+    <transform name="to_world"><lookat origin="0, 0, 0" target="0, 0, 1" up="0, 1, 0"/></transform>
+    <film type="hdrfilm"><integer name="width" value="32"/><integer name="height" value="32"/></film></sensor>
+  <shape type="sphere"><boolean name="flip_normals" value="true"/>
+    <bsdf type="diffuse"><spectrum name="reflectance" value="0.5"/></bsdf>
+    <emitter type="area"><spectrum name="radiance" value="1"/></emitter></shape></scene>)");
+  return r;
+}
+
+// The largest (done, total) of the point's progress events.
+std::pair<uint32_t, uint32_t> progress_reached(const std::vector<v1::JobEvent>& events) {
+  uint32_t done = 0, total = 0;
+  for (const v1::JobEvent& e : events)
+    if (e.has_tiles()) done = std::max(done, e.tiles().done()), total = e.tiles().total();
+  return {done, total};
+}
+
+TEST(ServiceSppm, TheTimeBudgetStopsARenderInsideItsPasses) {
+  TempDir dir;
+  TestServer server(dir.path);
+  auto stub = server.client();
+  // 2000 iterations are 200 million photons: minutes on two cores.
+  v1::SubmitSweepRequest r = sppm_request(2000);
+  r.mutable_settings()->set_time_budget_seconds(0.3);
+  const auto events = watch_all(*stub, submit_ok(*stub, r));
+  EXPECT_EQ(final_state(events).state(), v1::FAILED);
+  bool named = false;
+  for (const auto& e : events)
+    if (e.has_failed() && e.failed().point() == -1) named = e.failed().reason().find("time budget") != std::string::npos;
+  EXPECT_TRUE(named);
+  const auto [done, total] = progress_reached(events);
+  EXPECT_EQ(total, 2000u * (4 + 98));
+  EXPECT_LT(done, total / 20) << "the render went on after its budget";
+}
+
+TEST(ServiceSppm, CancelJobStopsARenderInsideItsPasses) {
+  TempDir dir;
+  TestServer server(dir.path);
+  auto stub = server.client();
+  const std::string id = submit_ok(*stub, sppm_request(2000));
+  auto ctx = context_with_deadline();
+  v1::WatchJobRequest w;
+  w.set_job_id(id);
+  auto reader = stub->WatchJob(ctx.get(), w);
+  v1::JobEvent e;
+  while (reader->Read(&e))
+    if (e.has_tiles() && e.tiles().done() >= 3) break;
+  ctx->TryCancel();
+  auto cancel_ctx = context_with_deadline();
+  v1::CancelJobRequest c;
+  c.set_job_id(id);
+  v1::CancelJobResponse response;
+  ASSERT_TRUE(stub->CancelJob(cancel_ctx.get(), c, &response).ok());
+  const auto events = watch_all(*stub, id);
+  EXPECT_EQ(final_state(events).state(), v1::CANCELLED);
+  const auto [done, total] = progress_reached(events);
+  EXPECT_LT(done, total / 20) << "the render went on after its cancellation";
+}
+
+TEST(ServiceSppm, AShortRenderSucceedsWithAnImage) {
+  TempDir dir;
+  TestServer server(dir.path);
+  auto stub = server.client();
+  const std::string id = submit_ok(*stub, sppm_request(2));
+  const auto events = watch_all(*stub, id);
+  ASSERT_EQ(final_state(events).state(), v1::SUCCEEDED);
+  const Fetched exr = fetch(*stub, id, 0);
+  ASSERT_TRUE(exr.status.ok()) << exr.status.error_message();
+  EXPECT_GT(exr.bytes.size(), 32u * 32 * 12);
+}
+
+}  // namespace
+}  // namespace spectra::service::test
