@@ -8,13 +8,13 @@
 namespace spectra::service::test {
 namespace {
 
-// A camera inside an emitting diffuse sphere, rendered by sppm: `iterations` of 100,000 photons on
-// 32 × 32 pixels (4 camera tiles and 98 photon blocks an iteration).
-v1::SubmitSweepRequest sppm_request(int iterations) {
+// A camera inside an emitting diffuse sphere, rendered by sppm: `iterations` of `photons` on
+// 32 × 32 pixels (4 camera tiles and photons / 1024 photon blocks an iteration).
+v1::SubmitSweepRequest sppm_request(int iterations, int photons) {
   v1::SubmitSweepRequest r;
   r.set_scene_name("sppm_enclosure.xml");
   r.set_scene_xml(R"(<scene version="3.0.0">
-  <integrator type="sppm"><integer name="photons_per_iteration" value="100000"/>
+  <integrator type="sppm"><integer name="photons_per_iteration" value=")" + std::to_string(photons) + R"("/>
     <integer name="iterations" value=")" + std::to_string(iterations) + R"("/></integrator>
   <sensor type="perspective"><float name="fov" value="60"/>
     <transform name="to_world"><lookat origin="0, 0, 0" target="0, 0, 1" up="0, 1, 0"/></transform>
@@ -37,8 +37,10 @@ TEST(ServiceSppm, TheTimeBudgetStopsARenderInsideItsPasses) {
   TempDir dir;
   TestServer server(dir.path);
   auto stub = server.client();
-  // 2000 iterations are 200 million photons: minutes on two cores.
-  v1::SubmitSweepRequest r = sppm_request(2000);
+  // Each iteration is 50 million photons (48,829 blocks), minutes on two cores: a render that
+  // looked at its cancellation only between iterations would finish the first, a third of the
+  // progress.
+  v1::SubmitSweepRequest r = sppm_request(3, 50000000);
   r.mutable_settings()->set_time_budget_seconds(0.3);
   const auto events = watch_all(*stub, submit_ok(*stub, r));
   EXPECT_EQ(final_state(events).state(), v1::FAILED);
@@ -47,7 +49,7 @@ TEST(ServiceSppm, TheTimeBudgetStopsARenderInsideItsPasses) {
     if (e.has_failed() && e.failed().point() == -1) named = e.failed().reason().find("time budget") != std::string::npos;
   EXPECT_TRUE(named);
   const auto [done, total] = progress_reached(events);
-  EXPECT_EQ(total, 2000u * (4 + 98));
+  EXPECT_EQ(total, 3u * (4 + 48829));
   EXPECT_LT(done, total / 20) << "the render went on after its budget";
 }
 
@@ -55,23 +57,31 @@ TEST(ServiceSppm, CancelJobStopsARenderInsideItsPasses) {
   TempDir dir;
   TestServer server(dir.path);
   auto stub = server.client();
-  const std::string id = submit_ok(*stub, sppm_request(2000));
+  const std::string id = submit_ok(*stub, sppm_request(3, 50000000));  // as above
   auto ctx = context_with_deadline();
   v1::WatchJobRequest w;
   w.set_job_id(id);
   auto reader = stub->WatchJob(ctx.get(), w);
   v1::JobEvent e;
+  uint32_t total = 0;
   while (reader->Read(&e))
-    if (e.has_tiles() && e.tiles().done() >= 3) break;
-  ctx->TryCancel();
+    if (e.has_tiles() && e.tiles().done() >= 3) {
+      total = e.tiles().total();
+      break;
+    }
+  ASSERT_EQ(total, 3u * (4 + 48829));
   auto cancel_ctx = context_with_deadline();
   v1::CancelJobRequest c;
   c.set_job_id(id);
   v1::CancelJobResponse response;
   ASSERT_TRUE(stub->CancelJob(cancel_ctx.get(), c, &response).ok());
-  const auto events = watch_all(*stub, id);
-  EXPECT_EQ(final_state(events).state(), v1::CANCELLED);
-  const auto [done, total] = progress_reached(events);
+  // The rest of the stream: the progress stops within a few blocks of photons, and the job ends cancelled.
+  std::vector<v1::JobEvent> rest;
+  while (reader->Read(&e)) rest.push_back(e);
+  EXPECT_TRUE(reader->Finish().ok());
+  ASSERT_FALSE(rest.empty());
+  EXPECT_EQ(rest.back().done().state(), v1::CANCELLED);
+  const auto [done, ignored] = progress_reached(rest);
   EXPECT_LT(done, total / 20) << "the render went on after its cancellation";
 }
 
@@ -79,7 +89,7 @@ TEST(ServiceSppm, AShortRenderSucceedsWithAnImage) {
   TempDir dir;
   TestServer server(dir.path);
   auto stub = server.client();
-  const std::string id = submit_ok(*stub, sppm_request(2));
+  const std::string id = submit_ok(*stub, sppm_request(2, 100000));
   const auto events = watch_all(*stub, id);
   ASSERT_EQ(final_state(events).state(), v1::SUCCEEDED);
   const Fetched exr = fetch(*stub, id, 0);
