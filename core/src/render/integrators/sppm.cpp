@@ -3,10 +3,9 @@
 // SPPMIntegrator does it (src/pbrt/cpu/integrators.cpp), with its parameters under this
 // project's names (pbrt's photonsperiteration, radius; γ is our alpha). max_depth counts the
 // whole path, light to camera, as `path` and `ptracer` do (pbrt's maxdepth bounds each side
-// separately). It renders the light a
-// camera sees on a diffuse surface through delta surfaces when that light itself came through
-// delta surfaces: a caustic seen through glass or in a mirror (L S+ D S+ E), which `path` finds
-// only by chance and `ptracer` never.
+// separately). It renders the light a camera sees on a diffuse surface through delta surfaces
+// when that light itself came through delta surfaces: a caustic seen through glass or in a mirror
+// (L S+ D S+ E), which `path` finds only by chance and `ptracer` never.
 //
 // Each iteration i:
 //  1. Camera pass (sppm_camera_pass.h): one camera path per pixel, through delta (and glossy)
@@ -21,7 +20,11 @@
 //     N' = N + αM,  r' = r √(N'/(N + M)),  τ' = (τ + Φ) r'²/r².
 // The pixel is L = L_d / I + τ / (N_e π r²) after I iterations of N_e = I · photons_per_iteration
 // photons emitted. The bias of the density estimate vanishes as r → 0 while the variance stays
-// bounded (α < 1), so the image converges to the right one (consistent, not unbiased).
+// bounded (α < 1), so the image converges to the right one (consistent, not unbiased). The bias
+// is largest where the irradiance changes within a radius, as at a sharply focused caustic: the
+// update assumes the photons it drops were spread evenly over the disk, and a disk that grazes
+// the caustic keeps too much; it fades as the radii shrink. With α = 1 the radius stays and the
+// density estimate only blurs, keeping the energy.
 //
 // Wavelengths. A photon's flux at λ can only be paired with a visible point's throughput at the
 // same λ. As in pbrt-v4, every camera path and every photon of an iteration carries the same
@@ -51,12 +54,13 @@
 // from that of its number (as ptracer's, under a seed of its own), each visible point sums its
 // photons in the grid's fixed (bucket, photon number) order, so the image is bit-identical for any
 // thread count. Cancellation (the service's time budget raises it too) is checked before each tile
-// of the camera pass, each block of photons and each iteration; a cancelled render returns the
-// iterations that finished. Deposits and colours that are NaN or infinite are dropped and counted
-// in RenderStats::invalid_samples.
+// of the camera pass, each block of photons, each slice of the gather and each iteration; a
+// cancelled render returns the iterations that finished. Deposits and colours that are NaN or
+// infinite are dropped and counted in RenderStats::invalid_samples.
 //
-// Memory: the pixels' state (sppm_pixel.h) plus one round's photon grid; a configuration whose
-// estimate exceeds kMaxBytes is refused before rendering, naming the film size.
+// Memory: the pixels' state (sppm_pixel.h) plus one round's photon grid, whose records Russian
+// roulette and max_depth bound; a configuration whose estimate exceeds kMaxBytes is refused
+// before rendering, naming the film size and the depths.
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
