@@ -1,6 +1,7 @@
 // Stochastic progressive photon mapping (core/src/render/integrators/sppm.cpp) against closed
 // forms: a white furnace (an emitting diffuse enclosure, L = Le/(1 − ρ), with max_depth cutting
-// the photons' share off where Mitsuba's definition says), and a small light seen in a mirror
+// the photons' share off where Mitsuba's definition says, and unchanged by a dispersive glass
+// ball whose paths keep their hero wavelength alone), and a small light seen in a mirror
 // by a diffuse plane it does not light directly, so that the whole image is the photon density
 // estimate (L = ρ/π·E from the light's mirror image); bit-identical images for any thread
 // count; cancellation, which returns the finished iterations; and the parameters' errors.
@@ -62,6 +63,29 @@ TEST(SppmFurnace, MaxDepthCountsSegmentsFromLightToCamera) {
         enclosure(sppm(integer("photons_per_iteration", 4096) + integer("max_depth", depth)), 32));
     EXPECT_NEAR(mean_luminance(r.image), expected[depth - 1], 0.02 * expected[depth - 1]) << "max_depth " << depth;
   }
+}
+
+TEST(SppmFurnace, DispersiveGlassInTheEnclosureLeavesItUniform) {
+  // Lossless glass changes nothing in a furnace, at every wavelength: the enclosure still reads
+  // Le/(1 − ρ) through and around an SF11 ball that fills a third of the view, although every
+  // path through it keeps only its hero wavelength (its pdf over N). Were the dropped wavelengths'
+  // weight not given to the hero, the ball would read a quarter of the light it passes.
+  std::string xml = enclosure(sppm(integer("photons_per_iteration", 4096)), 64);
+  const std::string end = "</shape></scene>";
+  xml.replace(xml.find(end), end.size(), R"(</shape><shape type="sphere"><point name="center" x="0" y="0" z="0.5"/>
+      <float name="radius" value="0.3"/><bsdf type="dielectric"><string name="int_ior" value="glass:sf11"/></bsdf>
+      </shape></scene>)");
+  const RenderResult glass = test::render_xml(xml);
+  const RenderResult plain = test::render_xml(enclosure(sppm(integer("photons_per_iteration", 4096)), 64));
+  EXPECT_GT(glass.stats.secondary_terminated, glass.stats.samples / 10);
+  EXPECT_EQ(glass.stats.invalid_samples, 0);
+  const Vec3 g = glass.image.mean(), p = plain.image.mean();
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(g[c] / p[c], 1.0, 0.03) << "channel " << c;
+  // The ball's own pixels (the centre of the view) too.
+  double centre = 0;
+  for (int y = 6; y < 10; ++y)
+    for (int x = 6; x < 10; ++x) centre += luminance_of(glass.image.at(x, y)) / 16;
+  EXPECT_NEAR(centre, 2.0, 0.05 * 2.0);
 }
 
 // A small disk light (radius 0.1, Le = 1) at height 1 facing up, under an ideal mirror at height 2
