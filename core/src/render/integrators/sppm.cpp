@@ -237,167 +237,228 @@ void SppmIntegrator::check_renderable(const RenderScene& scene, uint64_t pixels,
                      std::to_string(kMaxBytes >> 20) + " MiB; render fewer pixels or lower max_depth or rr_depth");
 }
 
+// One render: the pixels' state, the samplers and the counters, and the steps of an iteration.
+class SppmRun {
+ public:
+  SppmRun(const RenderScene& scene, const SppmParameters& params, const ProgressCallback& progress,
+          const CancelToken* cancel, uint64_t iterations, uint64_t per_iteration,
+          const SamplerSettings& sampler_settings);
+  // Runs the iterations (on the caller's task arena) until done or cancelled.
+  void run();
+  RenderResult result() const;
+
+ private:
+  bool cancelled() const { return cancel_ && cancel_->cancelled(); }
+  void add_stats(const PathStats& ps) {
+    rays_ += ps.rays;
+    terminated_ += ps.secondary_terminated;
+  }
+  void camera_pass(uint64_t iteration, const SampledWavelengths& pass);
+  // The largest radius of a pixel with a visible point, deriving those that start now; 0: none.
+  float prepare_radii();
+  void photon_round(uint64_t iteration, uint64_t first, uint64_t last, float cell_side, const SampledWavelengths& pass);
+  std::vector<PhotonRecord> trace_photons(uint64_t iteration, uint64_t first, uint64_t last,
+                                          const SampledWavelengths& pass);
+  void finish();
+
+  static uint64_t blocks_of(uint64_t photons) { return (photons + kPhotonsPerBlock - 1) / kPhotonsPerBlock; }
+
+  const RenderScene& scene_;
+  const SppmParameters& params_;
+  const CancelToken* cancel_;
+  const int width_, height_, tiles_x_;
+  const uint64_t iterations_, per_iteration_, tiles_;
+  const uint64_t seed_;
+  const std::unique_ptr<Sampler> camera_prototype_, photon_prototype_;
+  const BoundingSphere sphere_;
+  const float footprint_angle_;
+  std::vector<SppmPixel> pixels_;
+  Progress report_;
+  std::atomic<uint64_t> rays_{0}, terminated_{0};
+  uint64_t iterations_done_ = 0;
+  int64_t invalid_ = 0;
+  double seconds_ = 0;
+};
+
+SamplerSettings photon_sampler_settings(SamplerSettings s) {
+  s.seed = splitmix64(s.seed ^ 0x5350504d);  // "SPPM": streams apart from the camera's
+  return s;
+}
+
+uint64_t progress_units(uint64_t iterations, uint64_t tiles, uint64_t per_iteration) {
+  uint64_t blocks = 0;
+  for (uint64_t first = 0; first < per_iteration; first += kPhotonsPerRound)
+    blocks += (std::min(kPhotonsPerRound, per_iteration - first) + kPhotonsPerBlock - 1) / kPhotonsPerBlock;
+  return iterations * (tiles + blocks);
+}
+
+SppmRun::SppmRun(const RenderScene& scene, const SppmParameters& params, const ProgressCallback& progress,
+                 const CancelToken* cancel, uint64_t iterations, uint64_t per_iteration,
+                 const SamplerSettings& sampler_settings)
+    : scene_(scene), params_(params), cancel_(cancel), width_(scene.film.width), height_(scene.film.height),
+      tiles_x_((width_ + kTileSide - 1) / kTileSide), iterations_(iterations), per_iteration_(per_iteration),
+      tiles_(uint64_t(tiles_x_) * uint64_t((height_ + kTileSide - 1) / kTileSide)), seed_(sampler_settings.seed),
+      camera_prototype_(make_sampler(sampler_settings)),
+      photon_prototype_(make_sampler(photon_sampler_settings(sampler_settings))), sphere_(bounding_sphere(scene)),
+      footprint_angle_(pixel_angle(scene)), pixels_(uint64_t(width_) * uint64_t(height_)),
+      report_(progress, progress_units(iterations, tiles_, per_iteration)) {
+  for (SppmPixel& px : pixels_) px.radius = params.initial_radius;
+}
+
+void SppmRun::camera_pass(uint64_t iteration, const SampledWavelengths& pass) {
+  tbb::parallel_for(tbb::blocked_range<uint64_t>(0, tiles_, 1), [&](const tbb::blocked_range<uint64_t>& r) {
+    const std::unique_ptr<Sampler> sampler = camera_prototype_->clone();
+    for (uint64_t t = r.begin(); t != r.end(); ++t) {
+      if (cancelled()) return;
+      const int x0 = int(t % uint64_t(tiles_x_)) * kTileSide, y0 = int(t / uint64_t(tiles_x_)) * kTileSide;
+      PathStats ps;
+      for (int y = y0; y < std::min(y0 + kTileSide, height_); ++y)
+        for (int x = x0; x < std::min(x0 + kTileSide, width_); ++x) {
+          sampler->start_pixel_sample(x, y, uint32_t(iteration));
+          const Vec2 jitter = sampler->get_2d();
+          trace_camera_path(scene_, params_, Vec2(float(x) + jitter.x, float(y) + jitter.y), pass, *sampler,
+                            pixels_[size_t(y) * size_t(width_) + size_t(x)], ps);
+        }
+      add_stats(ps);
+      report_.step();
+    }
+  });
+}
+
+float SppmRun::prepare_radii() {
+  float max_radius = 0;
+  for (SppmPixel& px : pixels_) {
+    if (!px.vp.bsdf) continue;
+    if (px.radius == 0) px.radius = derived_radius(footprint_angle_, px.vp);
+    max_radius = std::max(max_radius, px.radius);
+  }
+  return max_radius;
+}
+
+// Photons [first, last) of the iteration, traced in blocks, their records in block order.
+std::vector<PhotonRecord> SppmRun::trace_photons(uint64_t iteration, uint64_t first, uint64_t last,
+                                                 const SampledWavelengths& pass) {
+  const uint64_t blocks = blocks_of(last - first);
+  std::vector<std::vector<PhotonRecord>> lists(blocks);
+  std::vector<int64_t> block_invalid(blocks, 0);
+  tbb::parallel_for(tbb::blocked_range<uint64_t>(0, blocks, 1), [&](const tbb::blocked_range<uint64_t>& r) {
+    const std::unique_ptr<Sampler> sampler = photon_prototype_->clone();
+    for (uint64_t b = r.begin(); b != r.end(); ++b) {
+      if (cancelled()) return;
+      PathStats ps;
+      const uint64_t begin = first + b * kPhotonsPerBlock, end = std::min(last, begin + kPhotonsPerBlock);
+      for (uint64_t j = begin; j < end; ++j) {
+        const ParticleSamplerKey key = particle_sampler_key(iteration * per_iteration_ + j, width_, height_);
+        sampler->start_pixel_sample(key.px, key.py, key.sample_index);
+        trace_photon(scene_, sphere_, params_, pass, *sampler, lists[b], block_invalid[b], ps);
+      }
+      add_stats(ps);
+      report_.step();
+    }
+  });
+  size_t count = 0;
+  for (const auto& l : lists) count += l.size();
+  std::vector<PhotonRecord> records;
+  records.reserve(count);
+  for (uint64_t b = 0; b < blocks; ++b) {
+    records.insert(records.end(), lists[b].begin(), lists[b].end());
+    std::vector<PhotonRecord>().swap(lists[b]);
+    invalid_ += block_invalid[b];
+  }
+  return records;
+}
+
+void SppmRun::photon_round(uint64_t iteration, uint64_t first, uint64_t last, float cell_side,
+                           const SampledWavelengths& pass) {
+  std::vector<PhotonRecord> records = trace_photons(iteration, first, last, pass);
+  if (cancelled()) return;
+  PhotonGrid grid;
+  grid.build(std::move(records), cell_side);
+  SampledWavelengths hero = pass;
+  hero.terminate_secondary();
+  const cie::XyzFromSamples all(pass), hero_only(hero);
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, pixels_.size(), 256), [&](const tbb::blocked_range<size_t>& r) {
+    if (cancelled()) return;
+    for (size_t i = r.begin(); i != r.end(); ++i) gather(grid, params_, pass, all, hero_only, pixels_[i]);
+  });
+}
+
+void SppmRun::finish() {
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, pixels_.size(), 1024), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t i = r.begin(); i != r.end(); ++i) finish_iteration(pixels_[i], params_.alpha);
+  });
+  for (SppmPixel& px : pixels_) {
+    invalid_ += px.invalid;
+    px.invalid = 0;
+  }
+  ++iterations_done_;
+}
+
+void SppmRun::run() {
+  const auto start = std::chrono::steady_clock::now();
+  for (uint64_t iteration = 0; iteration < iterations_ && !cancelled(); ++iteration) {
+    const SampledWavelengths pass = SampledWavelengths::sample(pass_wavelength_u(iteration, seed_));
+    camera_pass(iteration, pass);
+    const float max_radius = prepare_radii();
+    for (uint64_t first = 0; first < per_iteration_ && !cancelled(); first += kPhotonsPerRound) {
+      const uint64_t last = std::min(per_iteration_, first + kPhotonsPerRound);
+      if (max_radius > 0) {
+        photon_round(iteration, first, last, max_radius, pass);
+      } else {  // nothing gathers: the photons only count towards N_e
+        for (uint64_t b = 0; b < blocks_of(last - first); ++b) report_.step();
+      }
+    }
+    if (cancelled()) break;  // the unfinished iteration is dropped whole
+    finish();
+  }
+  seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+RenderResult SppmRun::result() const {
+  RenderResult out;
+  out.image.width = width_;
+  out.image.height = height_;
+  out.image.pixels.assign(pixels_.size() * 3, 0.0f);
+  if (iterations_done_ > 0) {
+    const double emitted = double(iterations_done_) * double(per_iteration_);
+    for (size_t i = 0; i < pixels_.size(); ++i) {
+      const SppmPixel& px = pixels_[i];
+      const double area = M_PI * double(px.radius) * double(px.radius);
+      Vec3 xyz;
+      for (int c = 0; c < 3; ++c)
+        xyz[c] = float(px.ld[c] / double(iterations_done_) + (area > 0 ? px.tau[c] / (emitted * area) : 0.0));
+      out.image.set(int(i % size_t(width_)), int(i / size_t(width_)), cie::xyz_to_linear_srgb(xyz));
+    }
+  }
+  out.stats.seconds = seconds_;
+  out.stats.samples = iterations_done_ * pixels_.size();
+  out.stats.rays = rays_;
+  out.stats.secondary_terminated = terminated_;
+  out.stats.invalid_samples = invalid_;
+  out.stats.tiles_done = report_.done();
+  out.stats.tiles_total = report_.total();
+  out.stats.cancelled = cancelled() && iterations_done_ < iterations_;
+  return out;
+}
+
 bool SppmIntegrator::render_image(const RenderScene& scene, const RenderSettings& settings,
                                   const ProgressCallback& progress, const CancelToken* cancel,
                                   RenderResult& out) const {
   SamplerSettings sampler_settings = scene.sampler;
   if (settings.spp) sampler_settings.sample_count = settings.spp;
   if (settings.seed) sampler_settings.seed = *settings.seed;
-  const int width = scene.film.width, height = scene.film.height;
-  const uint64_t pixels = uint64_t(width) * uint64_t(height);
+  const uint64_t pixels = uint64_t(scene.film.width) * uint64_t(scene.film.height);
   const uint64_t iterations = params_.iterations > 0 ? uint64_t(params_.iterations) : sampler_settings.sample_count;
-  const uint64_t per_iteration =
-      params_.photons_per_iteration > 0 ? uint64_t(params_.photons_per_iteration) : pixels;
+  const uint64_t per_iteration = params_.photons_per_iteration > 0 ? uint64_t(params_.photons_per_iteration) : pixels;
   check_renderable(scene, pixels, per_iteration);
-
-  const std::unique_ptr<Sampler> camera_prototype = make_sampler(sampler_settings);
-  SamplerSettings photon_settings = sampler_settings;
-  photon_settings.seed = splitmix64(sampler_settings.seed ^ 0x5350504d);  // "SPPM": streams apart from the camera's
-  const std::unique_ptr<Sampler> photon_prototype = make_sampler(photon_settings);
-  const BoundingSphere sphere = bounding_sphere(scene);
-  const float footprint_angle = pixel_angle(scene);
-
-  std::vector<SppmPixel> pixel_state(pixels);
-  for (SppmPixel& px : pixel_state) px.radius = params_.initial_radius;
-  const int tiles_x = (width + kTileSide - 1) / kTileSide, tiles_y = (height + kTileSide - 1) / kTileSide;
-  const uint64_t tiles = uint64_t(tiles_x) * uint64_t(tiles_y);
-  const uint64_t rounds = (per_iteration + kPhotonsPerRound - 1) / kPhotonsPerRound;
-  uint64_t blocks_per_iteration = 0;
-  for (uint64_t r = 0; r < rounds; ++r)
-    blocks_per_iteration +=
-        (std::min(kPhotonsPerRound, per_iteration - r * kPhotonsPerRound) + kPhotonsPerBlock - 1) / kPhotonsPerBlock;
-  Progress report(progress, iterations * (tiles + blocks_per_iteration));
-  std::atomic<uint64_t> rays{0}, terminated{0};
-  const auto cancelled = [&] { return cancel && cancel->cancelled(); };
-  const auto add_stats = [&](const PathStats& ps) {
-    rays += ps.rays;
-    terminated += ps.secondary_terminated;
-  };
-  uint64_t iterations_done = 0;
-  int64_t invalid = 0;
-  const auto start = std::chrono::steady_clock::now();
-
-  auto camera_pass = [&](uint64_t iteration, const SampledWavelengths& pass) {
-    tbb::parallel_for(tbb::blocked_range<uint64_t>(0, tiles, 1), [&](const tbb::blocked_range<uint64_t>& r) {
-      const std::unique_ptr<Sampler> sampler = camera_prototype->clone();
-      for (uint64_t t = r.begin(); t != r.end(); ++t) {
-        if (cancelled()) return;
-        const int x0 = int(t % uint64_t(tiles_x)) * kTileSide, y0 = int(t / uint64_t(tiles_x)) * kTileSide;
-        PathStats ps;
-        for (int y = y0; y < std::min(y0 + kTileSide, height); ++y)
-          for (int x = x0; x < std::min(x0 + kTileSide, width); ++x) {
-            sampler->start_pixel_sample(x, y, uint32_t(iteration));
-            const Vec2 jitter = sampler->get_2d();
-            trace_camera_path(scene, params_, Vec2(float(x) + jitter.x, float(y) + jitter.y), pass, *sampler,
-                              pixel_state[size_t(y) * size_t(width) + size_t(x)], ps);
-          }
-        add_stats(ps);
-        report.step();
-      }
-    });
-  };
-
-  // One round of photons [first, last) of the iteration, traced in blocks and then gathered.
-  auto photon_round = [&](uint64_t iteration, uint64_t first, uint64_t last, float cell_side,
-                          const SampledWavelengths& pass) {
-    const uint64_t blocks = (last - first + kPhotonsPerBlock - 1) / kPhotonsPerBlock;
-    std::vector<std::vector<PhotonRecord>> lists(blocks);
-    std::vector<int64_t> block_invalid(blocks, 0);
-    tbb::parallel_for(tbb::blocked_range<uint64_t>(0, blocks, 1), [&](const tbb::blocked_range<uint64_t>& r) {
-      const std::unique_ptr<Sampler> sampler = photon_prototype->clone();
-      for (uint64_t b = r.begin(); b != r.end(); ++b) {
-        if (cancelled()) return;
-        PathStats ps;
-        const uint64_t begin = first + b * kPhotonsPerBlock, end = std::min(last, begin + kPhotonsPerBlock);
-        for (uint64_t j = begin; j < end; ++j) {
-          const ParticleSamplerKey key = particle_sampler_key(iteration * per_iteration + j, width, height);
-          sampler->start_pixel_sample(key.px, key.py, key.sample_index);
-          trace_photon(scene, sphere, params_, pass, *sampler, lists[b], block_invalid[b], ps);
-        }
-        add_stats(ps);
-        report.step();
-      }
-    });
-    if (cancelled()) return;
-    size_t count = 0;
-    for (const auto& l : lists) count += l.size();
-    std::vector<PhotonRecord> records;
-    records.reserve(count);
-    for (uint64_t b = 0; b < blocks; ++b) {
-      records.insert(records.end(), lists[b].begin(), lists[b].end());
-      std::vector<PhotonRecord>().swap(lists[b]);
-      invalid += block_invalid[b];
-    }
-    PhotonGrid grid;
-    grid.build(std::move(records), cell_side);
-    SampledWavelengths hero = pass;
-    hero.terminate_secondary();
-    const cie::XyzFromSamples all(pass), hero_only(hero);
-    tbb::parallel_for(tbb::blocked_range<size_t>(0, pixel_state.size(), 256), [&](const tbb::blocked_range<size_t>& r) {
-      if (cancelled()) return;
-      for (size_t i = r.begin(); i != r.end(); ++i) gather(grid, params_, pass, all, hero_only, pixel_state[i]);
-    });
-  };
-
-  auto run = [&] {
-    for (uint64_t iteration = 0; iteration < iterations && !cancelled(); ++iteration) {
-      const SampledWavelengths pass = SampledWavelengths::sample(pass_wavelength_u(iteration, sampler_settings.seed));
-      camera_pass(iteration, pass);
-      float max_radius = 0;
-      for (SppmPixel& px : pixel_state) {
-        if (!px.vp.bsdf) continue;
-        if (px.radius == 0) px.radius = derived_radius(footprint_angle, px.vp);
-        max_radius = std::max(max_radius, px.radius);
-      }
-      for (uint64_t first = 0; first < per_iteration && !cancelled(); first += kPhotonsPerRound) {
-        const uint64_t last = std::min(per_iteration, first + kPhotonsPerRound);
-        if (max_radius > 0) {
-          photon_round(iteration, first, last, max_radius, pass);
-        } else {  // nothing gathers: the photons only count towards N_e
-          for (uint64_t b = first; b < last; b += kPhotonsPerBlock) report.step();
-        }
-      }
-      if (cancelled()) break;  // the unfinished iteration is dropped whole
-      tbb::parallel_for(tbb::blocked_range<size_t>(0, pixel_state.size(), 1024),
-                        [&](const tbb::blocked_range<size_t>& r) {
-                          for (size_t i = r.begin(); i != r.end(); ++i) finish_iteration(pixel_state[i], params_.alpha);
-                        });
-      for (SppmPixel& px : pixel_state) {
-        invalid += px.invalid;
-        px.invalid = 0;
-      }
-      ++iterations_done;
-    }
-  };
+  SppmRun sppm(scene, params_, progress, cancel, iterations, per_iteration, sampler_settings);
   if (settings.threads > 0) {
     tbb::task_arena arena(settings.threads);
-    arena.execute(run);
+    arena.execute([&] { sppm.run(); });
   } else {
-    run();
+    sppm.run();
   }
-
-  out.image.width = width;
-  out.image.height = height;
-  out.image.pixels.assign(pixels * 3, 0.0f);
-  if (iterations_done > 0) {
-    const double emitted = double(iterations_done) * double(per_iteration);
-    for (size_t i = 0; i < pixel_state.size(); ++i) {
-      const SppmPixel& px = pixel_state[i];
-      const double area = M_PI * double(px.radius) * double(px.radius);
-      Vec3 xyz;
-      for (int c = 0; c < 3; ++c)
-        xyz[c] = float(px.ld[c] / double(iterations_done) + (area > 0 ? px.tau[c] / (emitted * area) : 0.0));
-      out.image.set(int(i % size_t(width)), int(i / size_t(width)), cie::xyz_to_linear_srgb(xyz));
-    }
-  }
-  out.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  out.stats.samples = iterations_done * pixels;
-  out.stats.rays = rays;
-  out.stats.secondary_terminated = terminated;
-  out.stats.invalid_samples = invalid;
-  out.stats.tiles_done = report.done();
-  out.stats.tiles_total = report.total();
-  out.stats.cancelled = cancelled() && iterations_done < iterations;
+  out = sppm.result();
   return true;
 }
 
