@@ -26,10 +26,13 @@ struct EmittedRay {
   Ray ray;              // from x₀ (offset off the surface for area emitters), unit direction ω₀
   Vec3 p;               // x₀ itself
   Vec3 n;               // unit front normal at x₀ on an area emitter; zero elsewhere
+  Vec2 uv;              // x₀'s surface uv on a textured area emitter (for its radiance); else 0
   SampledSpectrum weight;
   float pdf_pos = 0;    // per unit area; 1 for a delta position (a point light)
   float pdf_dir = 0;    // per steradian
   bool delta_position = false;
+  // A single direction (a distant light): no camera sees the emitter itself, and pdf_dir is 1.
+  bool delta_direction = false;
 };
 
 // The particle of an environment emitter whose direction towards the light was drawn by its own

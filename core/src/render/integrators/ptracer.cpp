@@ -176,13 +176,14 @@ class ParticleTracer final : public Integrator {
       splat_if_visible(scene, ray, c, value, w, splats, stats);
       return;
     }
-    if (!e || e->delta_position) return;
+    if (!e || e->delta_position || e->delta_direction) return;
     const std::optional<CameraConnection> c = camera.connect(e->p);
     if (!c) return;
     SurfaceInteraction at;
     at.p = e->p;
     at.n_geo = e->n;
     at.shading = Frame(e->n);
+    at.uv = e->uv;
     const SampledSpectrum Le = emitter.eval_surface(at, c->wi, w);
     const SampledSpectrum value = Le * (std::fabs(dot(e->n, c->wi)) * c->importance / (e->pdf_pos * choice_pdf));
     splat_if_visible(scene, at.spawn_to(camera.position()), *c, value, w, splats, stats);
