@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "spectra/color/cie.h"
 #include "spectra/render/image.h"
 #include "spectra/render/render.h"
 #include "spectra/render/scene_builder.h"
@@ -60,6 +61,15 @@ inline double rel_mse(const RgbImage& x, const RgbImage& ref) {
     s += d * d / (double(ref.pixels[i]) * ref.pixels[i] + 0.01);
   }
   return s / x.pixels.size();
+}
+
+// Luminance Y of a linear sRGB colour, and its mean over an image.
+inline double luminance_of(Vec3 rgb) { return cie::linear_srgb_to_xyz(rgb).y; }
+inline double mean_luminance(const RgbImage& image) {
+  double sum = 0;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) sum += luminance_of(image.at(x, y));
+  return sum / (double(image.width) * image.height);
 }
 
 inline double mean_channel(const RgbImage& img, int c) {
