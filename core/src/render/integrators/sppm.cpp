@@ -110,20 +110,26 @@ float pass_wavelength_u(uint64_t iteration, uint64_t seed) {
   return std::min(float(u - std::floor(u)), 1.0f - 0x1p-24f);
 }
 
-// The angle between the camera rays of neighbouring pixels at the film's centre, radians.
-float pixel_angle(const RenderScene& scene) {
-  const PerspectiveCamera& camera = *scene.camera;
+// How far apart the camera rays of neighbouring pixels at the film's centre (through the
+// lens's centre) are at distance t: angle·t + offset, the angle between them in radians and the
+// distance between their origins (an orthographic camera's rays are parallel).
+struct PixelFootprint {
+  float angle = 0, offset = 0;
+  float at(float t) const { return angle * t + offset; }
+};
+PixelFootprint pixel_footprint(const RenderScene& scene) {
+  const Camera& camera = *scene.camera;
   const float w = float(scene.film.width), h = float(scene.film.height);
-  const Vec3 d0 = normalize(camera.generate_ray(Vec2(0.5f * w, 0.5f * h)).d);
-  const Vec3 d1 = normalize(camera.generate_ray(Vec2(0.5f * w + 1, 0.5f * h)).d);
-  return std::acos(std::clamp(dot(d0, d1), -1.0f, 1.0f));
+  const Ray r0 = camera.generate_ray(Vec2(0.5f * w, 0.5f * h), Vec2(0.5f, 0.5f));
+  const Ray r1 = camera.generate_ray(Vec2(0.5f * w + 1, 0.5f * h), Vec2(0.5f, 0.5f));
+  return {std::acos(std::clamp(dot(normalize(r0.d), normalize(r1.d)), -1.0f, 1.0f)), norm(r1.o - r0.o)};
 }
 
 // The derived initial radius: two pixel footprints at the visible point's distance along its
 // camera path, a few pixels wide in any scene's units (pbrt-v4 asks for a radius in scene units,
 // which no default fits every scene). A pixel keeps the radius of its first visible point.
-float derived_radius(float pixel_angle, const VisiblePoint& vp) {
-  const float r = 2.0f * pixel_angle * vp.distance;
+float derived_radius(const PixelFootprint& pixel, const VisiblePoint& vp) {
+  const float r = 2.0f * pixel.at(vp.distance);
   return r > 0 && std::isfinite(r) ? r : 1e-4f * (1.0f + norm(vp.si.p));
 }
 
@@ -271,7 +277,7 @@ class SppmRun {
   const uint64_t seed_;
   const std::unique_ptr<Sampler> camera_prototype_, photon_prototype_;
   const BoundingSphere sphere_;
-  const float footprint_angle_;
+  const PixelFootprint footprint_;
   std::vector<SppmPixel> pixels_;
   Progress report_;
   std::atomic<uint64_t> rays_{0}, terminated_{0};
@@ -300,7 +306,7 @@ SppmRun::SppmRun(const RenderScene& scene, const SppmParameters& params, const P
       tiles_(uint64_t(tiles_x_) * uint64_t((height_ + kTileSide - 1) / kTileSide)), seed_(sampler_settings.seed),
       camera_prototype_(make_sampler(sampler_settings)),
       photon_prototype_(make_sampler(photon_sampler_settings(sampler_settings))), sphere_(bounding_sphere(scene)),
-      footprint_angle_(pixel_angle(scene)), pixels_(uint64_t(width_) * uint64_t(height_)),
+      footprint_(pixel_footprint(scene)), pixels_(uint64_t(width_) * uint64_t(height_)),
       report_(progress, progress_units(iterations, tiles_, per_iteration)) {
   for (SppmPixel& px : pixels_) px.radius = params.initial_radius;
 }
@@ -329,7 +335,7 @@ float SppmRun::prepare_radii() {
   float max_radius = 0;
   for (SppmPixel& px : pixels_) {
     if (!px.vp.bsdf) continue;
-    if (px.radius == 0) px.radius = derived_radius(footprint_angle_, px.vp);
+    if (px.radius == 0) px.radius = derived_radius(footprint_, px.vp);
     max_radius = std::max(max_radius, px.radius);
   }
   return max_radius;

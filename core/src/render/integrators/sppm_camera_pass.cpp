@@ -66,7 +66,8 @@ void trace_camera_path(const RenderScene& scene, const SppmParameters& params, V
   const int max_depth = params.max_depth < 0 ? std::numeric_limits<int>::max() : params.max_depth;
   SampledWavelengths w = pass;
   CameraPath c;
-  c.ray = scene.camera->generate_ray(film_pos);
+  // A lens point only for a lens, so that a pinhole's sampler streams stay as they were.
+  c.ray = scene.camera->generate_ray(film_pos, scene.camera->needs_lens_sample() ? sampler.get_2d() : Vec2(0.5f, 0.5f));
   c.prev_p = c.ray.o;
   pixel.vp.bsdf = nullptr;
   float distance = 0;
