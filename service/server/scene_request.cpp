@@ -6,6 +6,7 @@
 
 #include "server/input_limit_flags.h"
 #include "server/service_error.h"
+#include "spectra/render/integrator.h"
 
 namespace spectra::service {
 
@@ -154,6 +155,14 @@ void check_scene_limits(const RenderScene& scene, const v1::RenderSettings& sett
   if (spp > limits.max_spp)
     throw resource_exhausted(
         limit_message("the scene's sample_count", spp, limits.max_spp, "--max-spp"));
+  // An integrator may set its own work (sppm's iterations and photons per iteration).
+  const uint64_t pixels = uint64_t(scene.film.width) * uint64_t(scene.film.height);
+  if (scene.integrator) {
+    const uint64_t work = scene.integrator->work_in_spp(spp, pixels);
+    if (work > limits.max_spp)
+      throw resource_exhausted(limit_message("the work of " + scene.integrator->to_string() + " in samples per pixel",
+                                             work, limits.max_spp, "--max-spp"));
+  }
 }
 
 std::string describe_point(const SweepPoint& point) {

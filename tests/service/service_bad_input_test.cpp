@@ -171,6 +171,18 @@ TEST_F(ServiceBadInput, LimitsAreResourceExhaustedNamingTheFlag) {
   spp_axis->mutable_list()->add_values("1000");
   EXPECT_REFUSED(submit(scene_spp), RESOURCE_EXHAUSTED, "--max-spp", "1000");
 
+  // An integrator that sets its own work: sppm's explicit iterations count against --max-spp
+  // (and its photons per iteration, in photon paths per pixel), whatever spp says.
+  const auto sppm_scene = [&](const std::string& params) {
+    return inline_scene(scene_with(R"(<integrator type="sppm">)" + params + R"(</integrator>
+        <emitter type="point"><point name="position" value="0, 1, 0"/></emitter>)"));
+  };
+  EXPECT_REFUSED(submit(sppm_scene(R"(<integer name="iterations" value="1000"/>)")), RESOURCE_EXHAUSTED, "--max-spp",
+                 "1000");
+  EXPECT_REFUSED(submit(sppm_scene(R"(<integer name="iterations" value="2"/>
+        <integer name="photons_per_iteration" value="100000000"/>)")),
+                 RESOURCE_EXHAUSTED, "--max-spp", "sppm");
+
   std::vector<std::string> eleven;
   for (int i = 0; i < 11; ++i) eleven.push_back(std::to_string(3000 + 100 * i));
   EXPECT_REFUSED(submit(temperature_request(eleven)), RESOURCE_EXHAUSTED, "--max-points");

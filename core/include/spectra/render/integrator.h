@@ -42,6 +42,11 @@ class Integrator {
                             RenderResult& /*out*/) const {
     return false;
   }
+  // The work a render asks for, in samples per pixel of a path tracer (each about one camera or
+  // light path per pixel), for limits such as the service's --max-spp: `spp` for the path
+  // integrators, more for an integrator whose own parameters set its work (sppm's iterations and
+  // photons per iteration). `pixels` is the film's.
+  virtual uint64_t work_in_spp(uint64_t spp, uint64_t /*pixels*/) const { return spp; }
   // The form that renders all points of a one-pass sweep together (core/src/render/one_pass/), or null
   // when this integrator has none (such a sweep renders point by point).
   virtual std::unique_ptr<OnePassIntegrator> one_pass() const;

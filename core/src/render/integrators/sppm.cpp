@@ -216,6 +216,15 @@ class SppmIntegrator final : public Integrator {
   bool render_image(const RenderScene& scene, const RenderSettings& settings, const ProgressCallback& progress,
                     const CancelToken* cancel, RenderResult& out) const override;
 
+  // Each iteration traces a camera path per pixel and photons_per_iteration photon paths: an
+  // explicit `iterations` or photon count is work that `--spp` does not set.
+  uint64_t work_in_spp(uint64_t spp, uint64_t pixels) const override {
+    const uint64_t iterations = params_.iterations < 0 ? spp : uint64_t(params_.iterations);
+    const uint64_t photons = params_.photons_per_iteration < 0 ? pixels : uint64_t(params_.photons_per_iteration);
+    const uint64_t per_pixel = 1 + (photons + std::max<uint64_t>(pixels, 1) - 1) / std::max<uint64_t>(pixels, 1);
+    return iterations > UINT64_MAX / per_pixel ? UINT64_MAX : iterations * per_pixel;
+  }
+
  private:
   void check_renderable(const RenderScene& scene, uint64_t pixels, uint64_t photons_per_iteration) const;
 
