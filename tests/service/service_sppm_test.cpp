@@ -33,9 +33,18 @@ std::pair<uint32_t, uint32_t> progress_reached(const std::vector<v1::JobEvent>& 
   return {done, total};
 }
 
+// Work far above the default --max-spp (3 iterations of 48,829 photon paths per pixel are
+// 146,490 samples per pixel of work), allowed here so that only the time budget or CancelJob
+// stops it.
+ServerOptions generous_limits() {
+  ServerOptions o;
+  o.jobs.limits.max_spp = 1u << 24;
+  return o;
+}
+
 TEST(ServiceSppm, TheTimeBudgetStopsARenderInsideItsPasses) {
   TempDir dir;
-  TestServer server(dir.path);
+  TestServer server(dir.path, generous_limits());
   auto stub = server.client();
   // Each iteration is 50 million photons (48,829 blocks), minutes on two cores: a render that
   // looked at its cancellation only between iterations would finish the first, a third of the
@@ -55,7 +64,7 @@ TEST(ServiceSppm, TheTimeBudgetStopsARenderInsideItsPasses) {
 
 TEST(ServiceSppm, CancelJobStopsARenderInsideItsPasses) {
   TempDir dir;
-  TestServer server(dir.path);
+  TestServer server(dir.path, generous_limits());
   auto stub = server.client();
   const std::string id = submit_ok(*stub, sppm_request(3, 50000000));  // as above
   auto ctx = context_with_deadline();

@@ -79,6 +79,11 @@ class CylinderShape final : public Shape {
     si.t = t;
   }
 
+  void surface_at(const ShapeSample& sample, SurfaceInteraction& si) const override {
+    const Vec3 p = sample.p - base_;
+    fill(dot(p, s_), dot(p, t_), dot(p, a_), si);
+  }
+
   float surface_area() const override { return 2.0f * kPi * r_ * length_; }
 
   // Uniform by area, as Mitsuba's: φ = 2π u.y, z = u.x · length.
