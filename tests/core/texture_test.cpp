@@ -515,6 +515,12 @@ TEST(Bitmap, RadianceHdrTexelsAreMantissasTimesTheirExponent) {
       EXPECT_FLOAT_EQ(d.at(x, 0, c), std::ldexp(float(texels[4 * x + c]), int(texels[4 * x + 3]) - 136)) << x << c;
   test::write_bytes((folder() / "cut.hdr").string(), std::vector<uint8_t>(bytes.begin(), bytes.end() - 5));
   EXPECT_THROW(load_bitmap_file((folder() / "cut.hdr").string(), InputLimits{}), std::runtime_error);
+  // A width that is not a number reads as 0 (found by bmp_hdr_fuzzer): an image with no texels
+  // is refused, not returned empty.
+  std::string no_width = "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 1 +X ANC2\n";
+  no_width.append(reinterpret_cast<const char*>(texels), sizeof texels);
+  test::write_bytes((folder() / "no_width.hdr").string(), std::vector<uint8_t>(no_width.begin(), no_width.end()));
+  EXPECT_THROW(load_bitmap_file((folder() / "no_width.hdr").string(), InputLimits{}), std::runtime_error);
 }
 
 TEST(Bitmap, ParameterErrors) {
