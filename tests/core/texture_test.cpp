@@ -521,6 +521,12 @@ TEST(Bitmap, RadianceHdrTexelsAreMantissasTimesTheirExponent) {
   no_width.append(reinterpret_cast<const char*>(texels), sizeof texels);
   test::write_bytes((folder() / "no_width.hdr").string(), std::vector<uint8_t>(no_width.begin(), no_width.end()));
   EXPECT_THROW(load_bitmap_file((folder() / "no_width.hdr").string(), InputLimits{}), std::runtime_error);
+  // stb_image loops for ever on a run-length literal of length 0, which a truncated file (padded
+  // with zeros) also holds (found by bmp_hdr_fuzzer as a timeout): refused before it decodes.
+  std::string zero_run = "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 2 +X 8\n";
+  for (uint8_t c : {2, 2, 0, 8, 0}) zero_run.push_back(char(c));
+  test::write_bytes((folder() / "zero_run.hdr").string(), std::vector<uint8_t>(zero_run.begin(), zero_run.end()));
+  EXPECT_THROW(load_bitmap_file((folder() / "zero_run.hdr").string(), InputLimits{}), std::runtime_error);
 }
 
 TEST(Bitmap, ParameterErrors) {
