@@ -8,7 +8,6 @@
 
 #include "chi2.h"
 #include "render_helpers.h"
-#include "spectra/color/cie.h"
 #include "spectra/render/render_scene.h"
 #include "spectra/shapes/primitives.h"
 
@@ -234,8 +233,8 @@ TEST(LightSampling, LightSamplesAgreeWithBsdfSamplesUnderATiltedLight) {
     double a = 0, b = 0;
     for (int y = 0; y < 16; ++y)
       for (int x = 8 * qx; x < 8 * qx + 8; ++x) {
-        a += cie::linear_srgb_to_xyz(nee.at(x, y)).y;
-        b += cie::linear_srgb_to_xyz(bsdf.at(x, y)).y;
+        a += test::luminance_of(nee.at(x, y));
+        b += test::luminance_of(bsdf.at(x, y));
       }
     EXPECT_NEAR(a / b, 1.0, 0.02) << "half " << qx;
   }

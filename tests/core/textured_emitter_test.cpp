@@ -13,7 +13,6 @@
 
 #include "png_bytes.h"
 #include "render_helpers.h"
-#include "spectra/color/cie.h"
 #include "spectra/render/image.h"
 #include "spectra/scene/scene_error.h"
 #include "spectra/textures/bitmap_file.h"
@@ -41,12 +40,10 @@ RenderResult render_scene(const std::string& xml) {
   return render(*build_scene(parse_scene_description(xml, folder() + "/scene.xml")), {});
 }
 
-double luminance_of(Vec3 rgb) { return cie::linear_srgb_to_xyz(rgb).y; }
-
 double mean_luminance(const RgbImage& im, int x0, int y0, int x1, int y1) {
   double s = 0;
   for (int y = y0; y < y1; ++y)
-    for (int x = x0; x < x1; ++x) s += luminance_of(im.at(x, y));
+    for (int x = x0; x < x1; ++x) s += test::luminance_of(im.at(x, y));
   return s / (double(x1 - x0) * (y1 - y0));
 }
 
