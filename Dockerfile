@@ -8,7 +8,7 @@ FROM debian:12 AS build
 RUN apt-get update && apt-get install -y --no-install-recommends \
       build-essential cmake ninja-build pkg-config \
       libembree-dev libopenexr-dev libtbb-dev libpugixml-dev libtinyobjloader-dev \
-      libpng-dev libjpeg-dev zlib1g-dev \
+      libpng-dev libjpeg-dev libstb-dev zlib1g-dev \
       libgrpc++-dev libprotobuf-dev protobuf-compiler protobuf-compiler-grpc libssl-dev \
       libfreetype-dev nlohmann-json3-dev golang-google-grpc-dev \
     && rm -rf /var/lib/apt/lists/*

@@ -113,8 +113,11 @@ if(SPECTRA_BUILD_SERVICE)
   add_test(NAME kubernetes_index_test
            COMMAND ${Python3_EXECUTABLE} ${_deploy_tests}/kubernetes_index_test.py $<TARGET_FILE:spectra>
                    ${CMAKE_SOURCE_DIR}/deploy/kubernetes ${_sweep_scene})
+  add_test(NAME dockerfile_packages_test
+           COMMAND ${Python3_EXECUTABLE} ${_deploy_tests}/dockerfile_packages_test.py ${CMAKE_SOURCE_DIR}/scripts/setup
+                   ${CMAKE_SOURCE_DIR}/Dockerfile)
   set_tests_properties(sweep_commands_test slurm_sweep_test kubernetes_manifests_test kubernetes_index_test
-                       PROPERTIES LABELS deploy TIMEOUT 240)
+                       dockerfile_packages_test PROPERTIES LABELS deploy TIMEOUT 240)
   # Its own waits are bounded (250 s at the very worst) below the timeout, so that it stops its
   # daemons itself.
   set_tests_properties(slurm_sweep_test PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 400)
