@@ -590,7 +590,8 @@ TEST(SceneDescriptionErrors, FilePaths) {
                    "absolute path");
   EXPECT_ERROR_HAS(error_of([&] { s[1]->get_path("filename"); }),
                    "virtual.xml:4: parameter 'filename' of shape 'obj': 'meshes/../../secret.obj' "
-                   "leaves the scene folder");
+                   "leads to '");
+  EXPECT_ERROR_HAS(error_of([&] { s[1]->get_path("filename"); }), "which lies outside the allowed folder");
   EXPECT_ERROR_HAS(error_of([&] { s[2]->get_path("filename"); }),
                    "virtual.xml:5: parameter 'filename' of shape 'obj': file "
                    "'meshes/missing.obj' not found");
@@ -607,7 +608,7 @@ TEST(SceneDescriptionErrors, FilePaths) {
                    "wavelengths must increase");
   EXPECT_ERROR_HAS(parse_error("<scene version=\"3.0.0\"><bsdf type=\"diffuse\"><spectrum "
                                "name=\"reflectance\" filename=\"../x.spd\"/></bsdf></scene>"),
-                   "leaves the scene folder");
+                   "'../x.spd' leads to '");
   EXPECT_ERROR_HAS(parse_error("<scene version=\"3.0.0\"><path value=\"no_such_folder\"/>"
                                "</scene>"),
                    "path 'no_such_folder': folder");

@@ -100,6 +100,46 @@ TEST_F(SceneFolderRule, LinkedIncludesAndSpectrumFilesAreRefused) {
                    "'white.spd' resolves to");
 }
 
+// Mitsuba's own test scenes name meshes by `../../ply/x.ply` from a scene two folders down. The
+// allowed folder, not the spelling, decides: `..` is fine while the file stays inside it.
+TEST_F(SceneFolderRule, DotDotIsJudgedByWhereTheFileLands) {
+  const std::string climb = obj_shape("../outside/secret.obj");
+  // The scene folder alone is the allowed folder: refused, naming where the file lies.
+  EXPECT_ERROR_HAS(build_error(climb),
+                   "scene.xml:2: parameter 'filename' of shape 'obj': '../outside/secret.obj' "
+                   "leads to '" + scene::resolved((outside() / "secret.obj").string()) +
+                       "', which lies outside the allowed folder '" +
+                       scene::resolved(scene().string()) + "'");
+  EXPECT_ERROR_HAS(build_error(climb, scene().string()), "lies outside the allowed folder");
+  // Refused before the file system is asked: a file that does not exist there gets the same
+  // answer, so a scene on a server cannot probe which files exist outside its folder.
+  EXPECT_ERROR_HAS(build_error(obj_shape("../outside/no_such.obj"), scene().string()),
+                   "'../outside/no_such.obj' leads to '");
+  // A sandbox holding both folders (`spectra render --root`) allows it.
+  EXPECT_EQ(build_error(climb, base_.path().string()), "");
+  // Climbing out and back in is inside.
+  EXPECT_EQ(build_error(obj_shape("../scene/inside.obj")), "");
+  // `..` cannot step past the sandbox's top either.
+  EXPECT_ERROR_HAS(build_error(obj_shape("../../" + base_.path().filename().string() +
+                                         "/outside/secret.obj"),
+                               scene().string()),
+                   "lies outside the allowed folder");
+}
+
+// A node that no loader made has no allowed folder to check against later, so `..` is refused
+// at once.
+TEST(ResolveRelativeFile, WithoutAnAllowedFolderDotDotIsRefused) {
+  test::TempFolder base("resolve_relative");
+  write(base.path() / "a.obj", kTriangleObj);
+  const std::string dir = (base.path() / "sub").string();
+  fs::create_directories(dir);
+  const SourceLocation loc{"x.xml", 3};
+  EXPECT_ERROR_HAS(error_of([&] { scene::resolve_relative_file("../a.obj", {dir}, loc, "p", ""); }),
+                   "x.xml:3: p: '../a.obj' leaves the scene folder");
+  EXPECT_EQ(scene::resolve_relative_file("../a.obj", {dir}, loc, "p", base.path().string()),
+            (base.path() / "a.obj").lexically_normal().string());
+}
+
 TEST_F(SceneFolderRule, LinksThatStayInsideStillLoad) {
   fs::create_symlink(scene() / "inside.obj", scene() / "alias.obj");
   EXPECT_EQ(build_error(obj_shape("alias.obj")), "");

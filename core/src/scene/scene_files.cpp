@@ -26,7 +26,8 @@ std::vector<std::string> referenced_files(const SceneDescription& desc) {
     for (const Property& p : node->properties)
       if (p.name == "filename" && p.type == PropertyType::String)
         add(scene::resolve_relative_file(p.text, node->file_dirs(), p.loc,
-                                         "parameter 'filename' of " + node->describe()));
+                                         "parameter 'filename' of " + node->describe(),
+                                         node->root_dir));
     // Reverse, so that children are visited in document order.
     for (auto it = node->children.rbegin(); it != node->children.rend(); ++it)
       stack.push_back(it->get());

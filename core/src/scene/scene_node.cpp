@@ -116,7 +116,7 @@ std::string SceneNode::get_path(const std::string& n) const {
   if (!p) throw SceneError(loc, describe() + ": missing required file parameter '" + n + "'");
   if (p->type != PropertyType::String) wrong_type(*this, *p, "a string (a file path)");
   const std::string what = "parameter '" + n + "' of " + describe();
-  const std::string path = scene::resolve_relative_file(p->text, file_dirs(), p->loc, what);
+  const std::string path = scene::resolve_relative_file(p->text, file_dirs(), p->loc, what, root_dir);
   if (!root_dir.empty()) scene::require_inside_root(path, root_dir, p->loc, what, p->text);
   return path;
 }

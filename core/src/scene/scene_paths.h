@@ -1,7 +1,8 @@
 #pragma once
 // File-path rules for scenes (private to core/src/scene). A scene names files by relative paths
-// only; each resolves inside one folder (a `<path>` folder or the scene folder) and may not climb
-// out of it with `..`. That keeps a scene portable (it can be zipped and uploaded as-is) and keeps
+// only, looked up in the `<path>` folders and the scene folder, and each must resolve, symbolic
+// links followed, inside the allowed folder (the loader's sandbox, else the scene folder), however
+// it climbs with `..` on the way. That keeps a scene portable (it can be zipped and uploaded as-is) and keeps
 // an uploaded scene from reading other files on a render server.
 #include <string>
 #include <vector>
@@ -12,10 +13,14 @@ namespace spectra::scene {
 
 // `what` names the parameter in errors, e.g. "parameter 'filename' of shape 'obj'".
 // Tries each of `dirs` in order; returns the first existing regular file as an absolute,
-// lexically normal path. SceneError (at `loc`) when `value` is empty or absolute, climbs out of
-// the folder with `..`, or no candidate exists.
+// lexically normal path. SceneError (at `loc`) when `value` is empty or absolute, or no
+// candidate exists. `root` is the allowed folder (SceneNode::root_dir) when there is one: then
+// `value` may climb with `..` (Mitsuba's test scenes name `../../ply/x.ply`), and the caller's
+// require_inside_root() decides, on the resolved file, whether it stays inside. Without one
+// nothing would check that later, so `..` out of the folder is refused here.
 std::string resolve_relative_file(const std::string& value, const std::vector<std::string>& dirs,
-                                  const SourceLocation& loc, const std::string& what);
+                                  const SourceLocation& loc, const std::string& what,
+                                  const std::string& root);
 
 // Absolute, lexically normal form of `path` (relative paths are taken from the working dir).
 std::string absolute_normal(const std::string& path);

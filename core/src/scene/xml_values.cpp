@@ -206,7 +206,7 @@ void XmlReader::parse_spectrum_value(const SourceFile& f, const pugi::xml_node& 
 void XmlReader::parse_spectrum_file(const SourceFile& f, const pugi::xml_node& x,
                                     const std::string& name, const std::string& what,
                                     const std::vector<std::string>& dirs, Property& p) {
-  const std::string path = resolve_relative_file(name, dirs, loc_of(f, x), what);
+  const std::string path = resolve_relative_file(name, dirs, loc_of(f, x), what, root_dir_);
   require_inside_root(path, root_dir_, loc_of(f, x), what, name);
   const std::string text = read_text_file(path, loc_of(f, x), what);
   files_read_.push_back(path);
