@@ -65,12 +65,14 @@ inline double rel_mse(const RgbImage& x, const RgbImage& ref) {
 
 // Luminance Y of a linear sRGB colour, and its mean over an image.
 inline double luminance_of(Vec3 rgb) { return cie::linear_srgb_to_xyz(rgb).y; }
-inline double mean_luminance(const RgbImage& image) {
+// Over pixels [x0, x1) × [y0, y1).
+inline double mean_luminance(const RgbImage& image, int x0, int y0, int x1, int y1) {
   double sum = 0;
-  for (int y = 0; y < image.height; ++y)
-    for (int x = 0; x < image.width; ++x) sum += luminance_of(image.at(x, y));
-  return sum / (double(image.width) * image.height);
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) sum += luminance_of(image.at(x, y));
+  return sum / (double(x1 - x0) * (y1 - y0));
 }
+inline double mean_luminance(const RgbImage& image) { return mean_luminance(image, 0, 0, image.width, image.height); }
 
 inline double mean_channel(const RgbImage& img, int c) {
   double s = 0;

@@ -40,13 +40,6 @@ RenderResult render_scene(const std::string& xml) {
   return render(*build_scene(parse_scene_description(xml, folder() + "/scene.xml")), {});
 }
 
-double mean_luminance(const RgbImage& im, int x0, int y0, int x1, int y1) {
-  double s = 0;
-  for (int y = y0; y < y1; ++y)
-    for (int x = x0; x < x1; ++x) s += test::luminance_of(im.at(x, y));
-  return s / (double(x1 - x0) * (y1 - y0));
-}
-
 std::string light_xml(const std::string& to_world) {
   return R"(<shape type="rectangle"><transform name="to_world">)" + to_world + R"(</transform>
       <emitter type="area"><texture name="radiance" type="bitmap">
@@ -77,10 +70,10 @@ TEST(TexturedAreaEmitter, TheCameraSeesEachTexelWhereItsUvLies) {
     // Quadrant centres, well inside each texel (the rectangle spans about pixels 9..23);
     // texel (column, row) of the file, row 0 at the top.
     const auto texel = [&](int tx, int ty) { return double(srgb_to_linear(float(kCodes[ty * 2 + tx]) / 255.0f)); };
-    EXPECT_NEAR(mean_luminance(r.image, 10, 18, 14, 22), texel(0, 0), 0.03 * texel(0, 0));  // u, v < 1/2
-    EXPECT_NEAR(mean_luminance(r.image, 18, 18, 22, 22), texel(1, 0), 0.03 * texel(1, 0));  // u > 1/2
-    EXPECT_NEAR(mean_luminance(r.image, 10, 10, 14, 14), texel(0, 1), 0.03 * texel(0, 1));  // v > 1/2
-    EXPECT_NEAR(mean_luminance(r.image, 18, 10, 22, 14), texel(1, 1), 0.03 * texel(1, 1));
+    EXPECT_NEAR(test::mean_luminance(r.image, 10, 18, 14, 22), texel(0, 0), 0.03 * texel(0, 0));  // u, v < 1/2
+    EXPECT_NEAR(test::mean_luminance(r.image, 18, 18, 22, 22), texel(1, 0), 0.03 * texel(1, 0));  // u > 1/2
+    EXPECT_NEAR(test::mean_luminance(r.image, 10, 10, 14, 14), texel(0, 1), 0.03 * texel(0, 1));  // v > 1/2
+    EXPECT_NEAR(test::mean_luminance(r.image, 18, 10, 22, 14), texel(1, 1), 0.03 * texel(1, 1));
   }
 }
 
@@ -104,14 +97,14 @@ TEST(TexturedAreaEmitter, LightSamplesSeeTheTexelsBsdfSamplesSee) {
   const RgbImage nee = render_with(1, 0, 64), bsdf = render_with(0, 1, 4096);
   for (int qy = 0; qy < 2; ++qy)
     for (int qx = 0; qx < 2; ++qx) {
-      const double a = mean_luminance(nee, 8 * qx, 8 * qy, 8 * qx + 8, 8 * qy + 8);
-      const double b = mean_luminance(bsdf, 8 * qx, 8 * qy, 8 * qx + 8, 8 * qy + 8);
+      const double a = test::mean_luminance(nee, 8 * qx, 8 * qy, 8 * qx + 8, 8 * qy + 8);
+      const double b = test::mean_luminance(bsdf, 8 * qx, 8 * qy, 8 * qx + 8, 8 * qy + 8);
       EXPECT_NEAR(a, b, 0.03 * b) << "quadrant " << qx << ", " << qy;
     }
   // The control: the quadrants differ, so a light whose texture were read at the wrong uv
   // (mirrored, or all at uv 0) would not agree.
-  EXPECT_GT(std::fabs(mean_luminance(nee, 0, 0, 8, 16) - mean_luminance(nee, 8, 0, 16, 16)),
-            0.1 * mean_luminance(nee, 0, 0, 16, 16));
+  EXPECT_GT(std::fabs(test::mean_luminance(nee, 0, 0, 8, 16) - test::mean_luminance(nee, 8, 0, 16, 16)),
+            0.1 * test::mean_luminance(nee, 0, 0, 16, 16));
 }
 
 // Mitsuba 3 reads a bitmap radiance as it reads a reflectance, without D65: a white texel emits
@@ -188,8 +181,8 @@ TEST(TexturedSpot, ProjectsItsTextureOverTheCone) {
   const RgbImage light_samples = render_scene(xml("path", 64)).image;
   for (int q = 0; q < 4; ++q) {
     const int x0 = 8 * (q % 2), y0 = 8 * (q / 2);
-    EXPECT_NEAR(mean_luminance(light_paths, x0, y0, x0 + 8, y0 + 8), expected[q], 0.03 * expected[q]) << "ptracer " << q;
-    EXPECT_NEAR(mean_luminance(light_samples, x0, y0, x0 + 8, y0 + 8), expected[q], 0.03 * expected[q]) << "path " << q;
+    EXPECT_NEAR(test::mean_luminance(light_paths, x0, y0, x0 + 8, y0 + 8), expected[q], 0.03 * expected[q]) << "ptracer " << q;
+    EXPECT_NEAR(test::mean_luminance(light_samples, x0, y0, x0 + 8, y0 + 8), expected[q], 0.03 * expected[q]) << "path " << q;
   }
 }
 

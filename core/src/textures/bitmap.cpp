@@ -67,6 +67,8 @@ class TexelGrid {
     return f;
   }
 
+  TexelResolution resolution() const { return {w_, h_}; }
+
   std::string describe(const char* kind, int channels) const {
     std::ostringstream s;
     s << "bitmap(" << o_.name << ", " << w_ << "×" << h_ << "×" << channels << ", " << kind << ", "
@@ -120,6 +122,7 @@ class ScalarBitmap final : public Texture {
   }
   float min_value() const override { return min_; }
   float max_value() const override { return max_; }
+  TexelResolution resolution() const override { return grid_.resolution(); }
   std::string to_string() const override { return grid_.describe(kind_, 1); }
 
  private:
@@ -156,6 +159,7 @@ class SpectralBitmap final : public Texture {
   // The sigmoid is positive; blends of texel spectra stay under the largest texel maximum.
   float min_value() const override { return 0.0f; }
   float max_value() const override { return max_; }
+  TexelResolution resolution() const override { return grid_.resolution(); }
   std::string to_string() const override { return grid_.describe(scales_.empty() ? "rgb reflectance" : "rgb illuminant", 3); }
 
  private:

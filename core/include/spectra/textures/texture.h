@@ -23,9 +23,16 @@
 
 namespace spectra {
 
+// The texel grid of an image texture, as Mitsuba 3's Texture::resolution: what a projector
+// takes its aspect ratio and sampling grid from. 1 × 1 for a texture without texels.
+struct TexelResolution {
+  int width = 1, height = 1;
+};
+
 class Texture {
  public:
   virtual ~Texture() = default;
+  virtual TexelResolution resolution() const { return {}; }
   virtual SampledSpectrum eval(const SurfaceInteraction& si, const SampledWavelengths& w) const = 0;
   virtual float eval_float(const SurfaceInteraction& si) const = 0;
   virtual float min_value() const = 0;

@@ -8,6 +8,7 @@ Plugin<EmitterFactory> area_emitter_plugin();
 Plugin<EmitterFactory> point_emitter_plugin();
 Plugin<EmitterFactory> directional_emitter_plugin();
 Plugin<EmitterFactory> spot_emitter_plugin();
+Plugin<EmitterFactory> projector_emitter_plugin();
 Plugin<EmitterFactory> constant_emitter_plugin();
 Plugin<EmitterFactory> envmap_emitter_plugin();
 
@@ -17,6 +18,7 @@ const PluginRegistry<EmitterFactory>& emitter_plugins() {
       point_emitter_plugin(),
       directional_emitter_plugin(),
       spot_emitter_plugin(),
+      projector_emitter_plugin(),
       constant_emitter_plugin(),
       envmap_emitter_plugin()});
   return registry;
