@@ -29,6 +29,14 @@ void check_mesh(const TriangleMesh& mesh) {
   if (!mesh.uvs.empty() && mesh.uvs.size() != n) violated("uvs and positions differ in count");
   for (const Vec3& p : mesh.positions)
     if (!finite(p)) violated("a position is not finite");
+  // What the mesh_attribute texture indexes: channels per vertex, or per triangle.
+  for (const MeshAttribute& a : mesh.attributes) {
+    if (a.channels < 1) violated("an attribute without channels");
+    const size_t records = a.per_face ? mesh.triangle_count() : n;
+    if (a.values.size() != records * size_t(a.channels)) violated("an attribute's size is not channels x records");
+    for (float v : a.values)
+      if (!std::isfinite(v)) violated("an attribute value is not finite");
+  }
 }
 
 }  // namespace spectra::fuzz

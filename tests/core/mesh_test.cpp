@@ -341,6 +341,85 @@ TEST_F(MeshTest, PlyBinaryBigEndianBlenderLayout) {
   expect_blender_layout_mesh(load_ply(write("be.ply", blender_layout_ply(true))));
 }
 
+// Extra properties become Mitsuba's attributes: color_0..2 of the vertices "vertex_color" (3
+// channels), a lone `quality` "vertex_quality", a_1 and a_2 (not numbered from 0) one each;
+// weight_0 of the faces "face_weight", copied to both triangles of the quad. Written as ASCII
+// and as big-endian binary with an int8 and a double among them; both must read the same values.
+std::vector<uint8_t> attribute_ply(bool ascii) {
+  Bytes b;
+  b.big_endian = true;
+  b.text(std::string("ply\nformat ") + (ascii ? "ascii" : "binary_big_endian") +
+         " 1.0\nelement vertex 4\n"
+         "property float x\nproperty float y\nproperty float z\n"
+         "property float color_0\nproperty float color_1\nproperty double color_2\n"
+         "property char quality\nproperty float a_1\nproperty float a_2\n"
+         "element face 2\nproperty float weight_0\nproperty list uchar int vertex_indices\nend_header\n");
+  const double v[4][9] = {{0, 0, 0, 0.1, 0.2, 0.3, -4, 1, 2},
+                          {1, 0, 0, 0.4, 0.5, 0.6, 5, 3, 4},
+                          {1, 1, 0, 0.7, 0.8, 0.9, 6, 5, 6},
+                          {0, 1, 0, 1.0, 1.5, 2.0, 7, 7, 8}};
+  for (const auto& row : v) {
+    if (ascii) {
+      for (double x : row) b.text(std::to_string(x) + " ");
+      b.text("\n");
+      continue;
+    }
+    for (int k = 0; k < 5; ++k) b.f32(float(row[k]));
+    b.f64(row[5]);
+    b.i8(int8_t(row[6]));
+    b.f32(float(row[7]));
+    b.f32(float(row[8]));
+  }
+  if (ascii) {
+    b.text("0.25 3 0 1 2\n0.75 4 0 1 2 3\n");
+  } else {
+    b.f32(0.25f);
+    b.u8(3);
+    for (int i : {0, 1, 2}) b.i32(i);
+    b.f32(0.75f);
+    b.u8(4);
+    for (int i : {0, 1, 2, 3}) b.i32(i);
+  }
+  return b.data;
+}
+
+void expect_attributes(const TriangleMesh& m) {
+  ASSERT_EQ(m.triangle_count(), 3u);
+  const MeshAttribute* color = m.attribute("vertex_color");
+  ASSERT_TRUE(color);
+  EXPECT_EQ(color->channels, 3);
+  EXPECT_FALSE(color->per_face);
+  ASSERT_EQ(color->values.size(), 12u);
+  EXPECT_FLOAT_EQ(color->values[3], 0.4f);
+  EXPECT_FLOAT_EQ(color->values[11], 2.0f);
+  const MeshAttribute* quality = m.attribute("vertex_quality");
+  ASSERT_TRUE(quality);
+  EXPECT_EQ(quality->values, (std::vector<float>{-4, 5, 6, 7}));
+  ASSERT_TRUE(m.attribute("vertex_a_1"));
+  ASSERT_TRUE(m.attribute("vertex_a_2"));
+  EXPECT_EQ(m.attribute("vertex_a_2")->values, (std::vector<float>{2, 4, 6, 8}));
+  EXPECT_FALSE(m.attribute("vertex_a"));
+  EXPECT_FALSE(m.attribute("vertex_x"));  // what the mesh reads itself is no attribute
+  const MeshAttribute* weight = m.attribute("face_weight");
+  ASSERT_TRUE(weight);
+  EXPECT_TRUE(weight->per_face);
+  EXPECT_EQ(weight->values, (std::vector<float>{0.25f, 0.75f, 0.75f}));  // one per triangle
+}
+
+TEST_F(MeshTest, PlyExtraPropertiesBecomeMitsubasAttributes) {
+  expect_attributes(load_ply(write("attributes_ascii.ply", attribute_ply(true))));
+  expect_attributes(load_ply(write("attributes_binary.ply", attribute_ply(false))));
+}
+
+TEST_F(MeshTest, PlyNonFiniteAttributeIsRefusedByName) {
+  const std::string path = write("nan_attribute.ply",
+                                 "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                                 "property float z\nproperty float w\nelement face 1\n"
+                                 "property list uchar int vertex_indices\nend_header\n"
+                                 "0 0 0 1\n1 0 0 nan\n0 1 0 1\n3 0 1 2\n");
+  EXPECT_LOAD_ERROR(load_ply(path), path, "attribute 'vertex_w' of vertex 1 is not finite");
+}
+
 // Mixed scalar types, skipped properties inside records, a non-uchar list count.
 std::vector<uint8_t> mixed_types_ply(bool big_endian) {
   Bytes b;

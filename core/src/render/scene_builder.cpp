@@ -1,12 +1,15 @@
 #include "spectra/render/scene_builder.h"
 
 #include <map>
+#include <set>
 
 #include "spectra/bsdfs/diffuse.h"
 #include "spectra/render/camera.h"
 #include "spectra/render/integrator.h"
 #include "spectra/scene/plugin_registry.h"
 #include "spectra/color/spectrum.h"
+#include "spectra/scene/scene_error.h"
+#include "textures/mesh_attribute.h"
 
 namespace spectra {
 
@@ -136,6 +139,7 @@ class Builder final : public BuildContext {
         if (bsdf_built) node.fail("", "a shape takes one bsdf");
         child->used = true;
         bsdf_built = bsdf(*child);
+        check_mesh_attributes(*child, node, shape);
       } else if (child->category == "emitter") {
         if (emitter) node.fail("", "a shape takes one emitter");
         child->used = true;
@@ -148,6 +152,25 @@ class Builder final : public BuildContext {
       bsdf_built = default_bsdf_;
     }
     return {bsdf_built, emitter};
+  }
+
+  // Every mesh_attribute texture under a shape's BSDF must find its attribute on that shape
+  // (a BSDF may be shared by shapes with and without it), so that a render never reads a
+  // missing one.
+  static void check_mesh_attributes(const SceneNode& bsdf_node, const SceneNode& shape_node, const Shape& shape) {
+    std::vector<const SceneNode*> stack = {&bsdf_node};
+    std::set<const SceneNode*> seen;
+    while (!stack.empty()) {
+      const SceneNode* n = stack.back();
+      stack.pop_back();
+      if (!seen.insert(n).second) continue;
+      if (n->category == "texture" && n->type == "mesh_attribute") {
+        const std::string problem = mesh_attribute_problem(*n, shape);
+        if (!problem.empty())
+          throw SceneError(n->loc, problem + "; used by the " + shape_node.describe() + " at " + shape_node.loc.to_string());
+      }
+      for (const NodePtr& c : n->children) stack.push_back(c.get());
+    }
   }
 
   void sensor(const SceneNode& node) {

@@ -12,7 +12,8 @@
 //           Mitsuba). Any scalar type is accepted and converted to float.
 //   face:   the list `vertex_indices` or `vertex_index` (any integral count and item type);
 //           polygons are fan-triangulated, faces with fewer than three corners are dropped.
-//   Every other property and element is skipped, lists included.
+//   Every other scalar property of those two elements becomes a mesh attribute (ply_attributes.h,
+//   Mitsuba's vertex_*/face_* attributes); other elements and lists are skipped.
 //
 // Untrusted counts are checked against the bytes the file actually has before anything is
 // allocated: a binary record needs at least its fixed-size part, an ASCII record at least one
@@ -35,6 +36,7 @@
 #include <system_error>
 #include <vector>
 
+#include "shapes/ply_attributes.h"
 #include "scene/file_bytes.h"
 #include "spectra/shapes/mesh.h"
 
@@ -259,14 +261,15 @@ int bind_face(const std::string& path, const PlyElement& face) {
 // read. A face gives at least one triangle (12 bytes of indices).
 void check_declared_size(const std::string& path, const PlyElement& vertex,
                          const VertexBinding& binding, const PlyElement& face,
-                         const InputLimits& limits) {
+                         const InputLimits& limits, uint64_t attribute_bytes_per_vertex,
+                         uint64_t attribute_bytes_per_face) {
   const uint64_t max_mesh_bytes = limits.max_mesh_bytes;
   const uint64_t vertex_bytes = sizeof(Vec3) + (binding.normal[0] >= 0 ? sizeof(Vec3) : 0) +
-                                (binding.uv[0] >= 0 ? sizeof(Vec2) : 0);
+                                (binding.uv[0] >= 0 ? sizeof(Vec2) : 0) + attribute_bytes_per_vertex;
   // The vertex count is below 2^32 here; capping the face count at 2^58 keeps the sum in 64 bits
   // (the body check refuses such a count anyway).
   const uint64_t needed =
-      vertex.count * vertex_bytes + std::min<uint64_t>(face.count, uint64_t(1) << 58) * 12;
+      vertex.count * vertex_bytes + std::min<uint64_t>(face.count, uint64_t(1) << 58) * (12 + attribute_bytes_per_face);
   if (needed > max_mesh_bytes)
     fail(path, "the header declares " + std::to_string(vertex.count) + " vertices and " +
                    std::to_string(face.count) + " faces (at least " + std::to_string(needed) +
@@ -338,8 +341,9 @@ double load_real(const uint8_t* p, PlyType t) {
 
 class BinaryReader {
  public:
-  BinaryReader(const std::string& path, const uint8_t* begin, const uint8_t* end)
-      : path_(path), p_(begin), end_(end) {}
+  BinaryReader(const std::string& path, const uint8_t* begin, const uint8_t* end, PlyAttributeSink* vertex_attributes,
+               PlyAttributeSink* face_attributes)
+      : path_(path), p_(begin), end_(end), vertex_attributes_(vertex_attributes), face_attributes_(face_attributes) {}
 
   template <bool Swap>
   void read_element(const PlyElement& e, bool is_vertex, bool is_face, TriangleMesh* mesh,
@@ -430,10 +434,19 @@ class BinaryReader {
         if (normals) mesh->normals[i] = Vec3(v[3], v[4], v[5]);
         if (uvs) mesh->uvs[i] = Vec2(v[normals ? 6 : 3], v[normals ? 7 : 4]);
       }
+      PlyAttributeSink& attributes = *vertex_attributes_;
+      if (!attributes.empty()) {
+        attributes.reserve_records(n);
+        for (size_t i = 0; i < n; ++i)
+          for (size_t j = 0; j < e.properties.size(); ++j)
+            if (attributes.wants(j))
+              attributes.set(i, j, static_cast<float>(load_real<Swap>(p_ + i * stride + offset[j], e.properties[j].type)));
+      }
       p_ += n * stride;
       return;
     }
     // Records with lists (rare in vertex elements): walk property by property.
+    vertex_attributes_->reserve_records(n);
     for (size_t i = 0; i < n; ++i) {
       for (size_t j = 0; j < e.properties.size(); ++j) {
         const PlyProperty& p = e.properties[j];
@@ -444,6 +457,7 @@ class BinaryReader {
         need(type_size(p.type), e);
         const float value = static_cast<float>(load_real<Swap>(p_, p.type));
         p_ += type_size(p.type);
+        if (vertex_attributes_->wants(j)) vertex_attributes_->set(i, j, value);
         const int jj = static_cast<int>(j);
         for (int k = 0; k < 3; ++k) {
           if (jj == b.position[k]) mesh->positions[i][k] = value;
@@ -487,8 +501,15 @@ class BinaryReader {
           continue;
         }
       }
+      const size_t triangles_before = out.size();
       for (size_t j = 0; j < e.properties.size(); ++j) {
         const PlyProperty& p = e.properties[j];
+        if (face_attributes_->wants(j)) {
+          need(type_size(p.type), e);
+          face_attributes_->set_pending(j, static_cast<float>(load_real<Swap>(p_, p.type)));
+          p_ += type_size(p.type);
+          continue;
+        }
         if (static_cast<int>(j) != list) {
           skip_property<Swap>(e, p);
           continue;
@@ -506,12 +527,15 @@ class BinaryReader {
           if (!fan.add(index)) fail(path_, index_error(f, index, vertex_count));
         }
       }
+      if (!face_attributes_->empty()) face_attributes_->commit_face((out.size() - triangles_before) / 3);
     }
   }
 
   const std::string& path_;
   const uint8_t* p_;
   const uint8_t* end_;
+  PlyAttributeSink* vertex_attributes_;
+  PlyAttributeSink* face_attributes_;
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -519,8 +543,10 @@ class BinaryReader {
 
 class AsciiReader {
  public:
-  AsciiReader(const std::string& path, const char* file_begin, const char* body, const char* end)
-      : path_(path), file_begin_(file_begin), p_(body), end_(end) {}
+  AsciiReader(const std::string& path, const char* file_begin, const char* body, const char* end,
+              PlyAttributeSink* vertex_attributes, PlyAttributeSink* face_attributes)
+      : path_(path), file_begin_(file_begin), p_(body), end_(end), vertex_attributes_(vertex_attributes),
+        face_attributes_(face_attributes) {}
 
   void read_element(const PlyElement& e, bool is_vertex, bool is_face, TriangleMesh* mesh,
                     size_t vertex_count) {
@@ -592,6 +618,7 @@ class AsciiReader {
     mesh->positions.resize(n);
     if (normals) mesh->normals.resize(n);
     if (uvs) mesh->uvs.resize(n);
+    vertex_attributes_->reserve_records(n);
     for (size_t i = 0; i < n; ++i) {
       for (size_t j = 0; j < e.properties.size(); ++j) {
         const PlyProperty& p = e.properties[j];
@@ -600,6 +627,7 @@ class AsciiReader {
           continue;
         }
         const float value = static_cast<float>(real(e));
+        if (vertex_attributes_->wants(j)) vertex_attributes_->set(i, j, value);
         const int jj = static_cast<int>(j);
         for (int k = 0; k < 3; ++k) {
           if (jj == b.position[k]) mesh->positions[i][k] = value;
@@ -615,8 +643,13 @@ class AsciiReader {
     const int list = bind_face(path_, e);
     mesh->indices.reserve(mesh->indices.size() + 3 * static_cast<size_t>(e.count));
     for (uint64_t f = 0; f < e.count; ++f) {
+      const size_t triangles_before = mesh->indices.size();
       for (size_t j = 0; j < e.properties.size(); ++j) {
         const PlyProperty& p = e.properties[j];
+        if (face_attributes_->wants(j)) {
+          face_attributes_->set_pending(j, static_cast<float>(real(e)));
+          continue;
+        }
         if (static_cast<int>(j) != list) {
           skip_property(e, p);
           continue;
@@ -629,6 +662,7 @@ class AsciiReader {
           if (!fan.add(index)) fail_here(index_error(f, index, vertex_count), at);
         }
       }
+      if (!face_attributes_->empty()) face_attributes_->commit_face((mesh->indices.size() - triangles_before) / 3);
     }
   }
 
@@ -636,6 +670,8 @@ class AsciiReader {
   const char* file_begin_;
   const char* p_;
   const char* end_;
+  PlyAttributeSink* vertex_attributes_;
+  PlyAttributeSink* face_attributes_;
 };
 
 // Little-endian stores for write_ply, independent of the host byte order.
@@ -646,6 +682,17 @@ void put_f32(std::vector<uint8_t>& out, float f) {
   uint32_t v;
   std::memcpy(&v, &f, 4);
   put_u32(out, v);
+}
+
+// The sink for `e`'s scalar properties other than those at `used` (indices, −1 for none).
+PlyAttributeSink attribute_sink(const PlyElement& e, const std::vector<int>& used) {
+  std::vector<std::string> names;
+  std::vector<bool> usable;
+  for (size_t j = 0; j < e.properties.size(); ++j) {
+    names.push_back(e.properties[j].name);
+    usable.push_back(!e.properties[j].is_list && std::find(used.begin(), used.end(), int(j)) == used.end());
+  }
+  return PlyAttributeSink(e.name, names, usable);
 }
 
 }  // namespace
@@ -664,20 +711,28 @@ TriangleMesh load_ply(const std::string& path, const InputLimits& limits) {
   if (!vertex) fail(path, "no 'vertex' element");
   if (!face) fail(path, "no 'face' element: not a polygon mesh");
   const VertexBinding binding = bind_vertex(path, *vertex);  // a missing x/y/z before the body
-  bind_face(path, *face);
+  const int face_list = bind_face(path, *face);
   if (vertex->count > 0xffffffffull)
     fail(path, "more than 2^32-1 vertices cannot be indexed with 32-bit indices");
-  check_declared_size(path, *vertex, binding, *face, limits);
+  std::vector<int> vertex_used(binding.position, binding.position + 3);
+  for (int k = 0; k < 3; ++k) vertex_used.push_back(binding.normal[k]);
+  for (int k = 0; k < 2; ++k) vertex_used.push_back(binding.uv[k]);
+  PlyAttributeSink vertex_attributes = attribute_sink(*vertex, vertex_used);
+  PlyAttributeSink face_attributes = attribute_sink(*face, {face_list});
+  check_declared_size(path, *vertex, binding, *face, limits, vertex_attributes.floats_per_record() * sizeof(float),
+                      face_attributes.floats_per_record() * sizeof(float));
   const size_t vertex_count = static_cast<size_t>(vertex->count);
 
   TriangleMesh mesh;
   if (header.format == PlyFormat::Ascii) {
     const char* text = reinterpret_cast<const char*>(bytes.data());
-    AsciiReader reader(path, text, text + header.body_offset, text + bytes.size());
+    AsciiReader reader(path, text, text + header.body_offset, text + bytes.size(), &vertex_attributes,
+                       &face_attributes);
     for (const PlyElement& e : header.elements)
       reader.read_element(e, &e == vertex, &e == face, &mesh, vertex_count);
   } else {
-    BinaryReader reader(path, bytes.data() + header.body_offset, bytes.data() + bytes.size());
+    BinaryReader reader(path, bytes.data() + header.body_offset, bytes.data() + bytes.size(), &vertex_attributes,
+                        &face_attributes);
     const bool swap = (header.format == PlyFormat::BinaryLittleEndian) != kHostLittleEndian;
     for (const PlyElement& e : header.elements) {
       if (swap) reader.read_element<true>(e, &e == vertex, &e == face, &mesh, vertex_count);
@@ -692,6 +747,13 @@ TriangleMesh load_ply(const std::string& path, const InputLimits& limits) {
     if (!is_finite(mesh.normals[i]))
       fail(path, "vertex " + std::to_string(i) + " has a non-finite normal");
   if (mesh.indices.empty()) fail(path, "the mesh has no triangles");
+  vertex_attributes.move_into(mesh.attributes);
+  face_attributes.move_into(mesh.attributes);
+  for (const MeshAttribute& a : mesh.attributes)
+    for (size_t i = 0; i < a.values.size(); ++i)
+      if (!std::isfinite(a.values[i]))
+        fail(path, "attribute '" + a.name + "' of " + (a.per_face ? "triangle " : "vertex ") +
+                       std::to_string(i / size_t(a.channels)) + " is not finite");
   return mesh;
 }
 

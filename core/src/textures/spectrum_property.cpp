@@ -180,8 +180,10 @@ std::shared_ptr<const Texture> float_texture(const SceneNode& node, const std::s
   } else {
     texture = constant(def);
   }
+  // Infinite bounds pass only where the parameter allows any value: a mesh_attribute's values
+  // are known only on its shape, and such a consumer (blendbsdf's weight) clamps them.
   const float lo = texture->min_value(), hi = texture->max_value();
-  if (!std::isfinite(lo) || !std::isfinite(hi) || lo < min_allowed || hi > max_allowed)
+  if (!(lo >= min_allowed) || !(hi <= max_allowed))
     throw SceneError(loc, node.describe() + ": parameter '" + name + "' takes values in " + range_text(lo, hi) +
                               ", outside the allowed " + range_text(min_allowed, max_allowed));
   return texture;

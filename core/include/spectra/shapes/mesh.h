@@ -11,6 +11,18 @@
 
 namespace spectra {
 
+// Extra per-vertex or per-face data of a PLY file, as Mitsuba 3's PLY loader names it:
+// properties `<base>_0`, `<base>_1`, … of the vertex (face) element become one attribute
+// "vertex_<base>" ("face_<base>") of that many channels; any other property that the mesh does
+// not use itself is an attribute of one channel named after it. The `mesh_attribute` texture
+// reads them.
+struct MeshAttribute {
+  std::string name;  // "vertex_color", "face_weight", ...
+  int channels = 1;
+  bool per_face = false;
+  std::vector<float> values;  // channels per vertex, or per triangle (a polygon's for each of its triangles)
+};
+
 struct TriangleMesh {
   std::vector<Vec3> positions;
   std::vector<Vec3> normals;   // per vertex, empty when the file has none
@@ -18,7 +30,13 @@ struct TriangleMesh {
   std::vector<uint32_t> indices;  // 3 per triangle; polygons are fan-triangulated
   // The file asks for flat shading (Mitsuba's .serialized flag): no vertex normals are made.
   bool face_normals = false;
+  std::vector<MeshAttribute> attributes;
   size_t triangle_count() const { return indices.size() / 3; }
+  const MeshAttribute* attribute(const std::string& name) const {
+    for (const MeshAttribute& a : attributes)
+      if (a.name == name) return &a;
+    return nullptr;
+  }
 };
 
 // Each throws std::runtime_error whose message names the file and the reason (missing, malformed,

@@ -11,6 +11,7 @@ namespace spectra {
 
 Plugin<BsdfFactory> diffuse_plugin();
 Plugin<BsdfFactory> twosided_plugin();
+Plugin<BsdfFactory> blendbsdf_plugin();
 Plugin<BsdfFactory> conductor_plugin();
 Plugin<BsdfFactory> roughconductor_plugin();
 Plugin<BsdfFactory> dielectric_plugin();
@@ -29,6 +30,7 @@ const PluginRegistry<BsdfFactory>& bsdf_plugins() {
   static const PluginRegistry<BsdfFactory> registry("bsdf", {
       diffuse_plugin(),
       twosided_plugin(),
+      blendbsdf_plugin(),
       conductor_plugin(),
       roughconductor_plugin(),
       dielectric_plugin(),
