@@ -6,6 +6,11 @@ set(SPECTRA_SLOW_TESTS cbox_regression_test showcase_scenes_test showcase_golden
 file(GLOB SPECTRA_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.cpp)
 foreach(_src ${SPECTRA_CORE_TESTS})
   get_filename_component(_name ${_src} NAME_WE)
+  # The sanitizer pass of scripts/test runs everything but the slow suites, so it need not
+  # compile and link them (minutes of a 2-core CI run).
+  if(SPECTRA_SANITIZE AND _name IN_LIST SPECTRA_SLOW_TESTS)
+    continue()
+  endif()
   add_executable(${_name} ${_src})
   target_include_directories(${_name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/core/src)
   target_link_libraries(${_name} PRIVATE spectra_core GTest::gtest GTest::gtest_main)
@@ -24,8 +29,10 @@ foreach(_src ${SPECTRA_CORE_TESTS})
   endif()
 endforeach()
 # The golden images' SHA-256 (OpenSSL is also the service's digest).
-find_package(OpenSSL REQUIRED)
-target_link_libraries(showcase_golden_test PRIVATE OpenSSL::Crypto)
+if(TARGET showcase_golden_test)
+  find_package(OpenSSL REQUIRED)
+  target_link_libraries(showcase_golden_test PRIVATE OpenSSL::Crypto)
+endif()
 
 # The render job service: an in-process server on a loopback port per suite.
 if(SPECTRA_BUILD_SERVICE)
