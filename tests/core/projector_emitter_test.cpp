@@ -1,9 +1,10 @@
 // The `projector` emitter against the closed forms of Mitsuba 3's definition
-// (src/emitters/projector.cpp): what reaches a point at local (x, y, z) is
-// π · scale · D65(λ) · t(uv) / (z² cos θ), uv = ((1 − x/(z·tan½fov_x))/2, (1 − y/(z·tan½fov_y))/2),
-// so a plane facing it at z = 1 receives irradiance π · scale · D65 · t(uv) inside the image and
-// none outside; its particles carry the power π · scale · D65 · A · ∫t du dv, A = 4 tan½fov_x
-// tan½fov_y. Light samples (`path`) and light paths (`ptracer`) must both give a floor's image.
+// (src/emitters/projector.cpp, read as 3.9.1 evaluates it: no D65 factor, see projector.cpp):
+// what reaches a point at local (x, y, z) is π · scale · t(uv) / (z² cos θ),
+// uv = ((1 − x/(z·tan½fov_x))/2, (1 − y/(z·tan½fov_y))/2), so a plane facing it at z = 1 receives
+// irradiance π · scale · t(uv) inside the image and none outside; its particles carry the power
+// π · scale · A · ∫t du dv, A = 4 tan½fov_x tan½fov_y. Light samples (`path`) and light paths
+// (`ptracer`) must both give a floor's image. peer_image_test compares it with Mitsuba's.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,7 +13,6 @@
 
 #include "png_bytes.h"
 #include "render_helpers.h"
-#include "spectra/color/cie.h"
 #include "spectra/render/image.h"
 #include "spectra/textures/bitmap_file.h"
 #include "temp_folder.h"
@@ -63,7 +63,7 @@ TEST(Projector, LightSamplesGiveTheClosedFormIrradiance) {
     EXPECT_TRUE(s->is_delta);
     return s->radiance[0] * s->wi.y;  // the plane's normal is +y
   };
-  const double expected = M_PI * 2.0 * cie::d65_normalized(w.lambda_nm(0));
+  const double expected = M_PI * 2.0;  // a white texel: the same at every wavelength
   for (const auto& [x, y] : std::vector<std::pair<double, double>>{
            {0, 0}, {0.99 * tx, 0}, {-0.99 * tx, 0.99 * ty}, {0.5 * tx, -0.7 * ty}})
     EXPECT_NEAR(irradiance(x, y), expected, 1e-4 * expected) << x << ", " << y;
@@ -81,7 +81,7 @@ TEST(Projector, ParticlesCarryEachTexelsShareOfThePower) {
   const auto& light = *scene->emitters().at(0);
   ASSERT_TRUE(light.emits_particles());
   const SampledWavelengths w = SampledWavelengths::sample(0.61f);
-  const double t = std::tan(M_PI / 6), area = 4 * t * t, d65 = cie::d65_normalized(w.lambda_nm(0));
+  const double t = std::tan(M_PI / 6), area = 4 * t * t;
   std::mt19937 rng(7);
   std::uniform_real_distribution<float> u01(0.0f, 1.0f);
   const int n = 200000;
@@ -102,14 +102,14 @@ TEST(Projector, ParticlesCarryEachTexelsShareOfThePower) {
   }
   for (int q = 0; q < 4; ++q) {
     const double mean = sum[q] / n, sigma = std::sqrt((sum2[q] / n - mean * mean) / n);
-    const double expected = M_PI * d65 * area * linear_code(kQuadrants[q]) / 4;
+    const double expected = M_PI * area * linear_code(kQuadrants[q]) / 4;
     EXPECT_NEAR(mean, expected, 4 * sigma + 1e-6 * expected) << "texel " << q;
   }
 }
 
 // The floor y = 0 (reflectance ρ = 0.5) under the projector, seen from straight above (the
 // image fills most of the view, so that few pixels are cut by its edges). Its
-// irradiance is π · t(uv) (scale 1, and D65 of luminance 1 gives luminance 1), so its luminance
+// irradiance is π · t(uv) (scale 1; a grey texel's flat spectrum has luminance t), so its luminance
 // is ρ · t(uv) where the image falls and 0 elsewhere.
 TEST(Projector, BothIntegratorsShowTheProjectedImage) {
   const auto xml = [&](const std::string& integrator, int spp) {

@@ -3,11 +3,14 @@
 // covers the image plane z = 1 of the camera that the same fov / focal_length (default 50 mm)
 // would give a film of the texture's resolution (ImagePlane, the perspective camera's mapping).
 // The light that reaches a point at local position (x, y, z) is, as Mitsuba writes it,
-//   π · scale · D65(λ) · irradiance(uv) / (z² · cos θ),
-// with θ the angle from the axis: its radiant intensity is π·scale·D65·irradiance / cos³θ, so a
+//   π · scale · irradiance(uv, λ) / (z² · cos θ),
+// with θ the angle from the axis: its radiant intensity is π·scale·irradiance / cos³θ, so a
 // constant texture lights a plane facing the projector with constant irradiance. The texture is
-// read as an emitted spectrum (a bitmap's texel upsampled without D65, as an area light's bitmap
-// radiance), then times D65 of luminance `scale` (Mitsuba's Texture::D65(scale)).
+// read as an emitted spectrum: a bitmap's texel upsampled without D65, as an area light's bitmap
+// radiance. Mitsuba's source multiplies by Texture::D65(scale), but 3.9.1's scalar_spectral
+// projector returns the same value at every wavelength for a grey texel (π·scale·t at 400–700
+// nm), and its images match this reading (tests/data/peer/projector_floor.xml), not one times
+// D65, whose grey would be neutral where Mitsuba's is the warm white of a flat spectrum.
 //
 // A delta light: only next-event estimation finds it. Particles draw uv over the image by a
 // table of each texel's largest luminance (the texel's centre, edge midpoints and corners bound a
@@ -59,9 +62,9 @@ std::vector<float> texel_weights(const Texture& texture, TexelResolution res) {
 
 class ProjectorEmitter final : public Emitter {
  public:
-  ProjectorEmitter(std::shared_ptr<const Texture> irradiance, std::shared_ptr<Spectrum> d65_times_scale,
-                   const Transform& to_world, const ImagePlane& plane)
-      : irradiance_(std::move(irradiance)), d65_(std::move(d65_times_scale)), to_world_(to_world),
+  ProjectorEmitter(std::shared_ptr<const Texture> irradiance, float scale, const Transform& to_world,
+                   const ImagePlane& plane)
+      : irradiance_(std::move(irradiance)), scale_(scale), to_world_(to_world),
         to_local_(to_world.inverse()), position_(to_world.apply_point(Vec3(0, 0, 0))),
         axis_(to_world.apply_vector(Vec3(0, 0, 1))), plane_(plane), resolution_(irradiance_->resolution()),
         distribution_(texel_weights(*irradiance_, resolution_), size_t(resolution_.width),
@@ -87,7 +90,7 @@ class ProjectorEmitter final : public Emitter {
 
   // uv by the texel table (density p_uv per unit uv area); the direction through the image
   // plane's point there. With A the plane area the image covers, dω = cos³θ · A · du dv, so the
-  // weight I(ω)/p_ω is π · scale · D65 · irradiance(uv) · A / p_uv.
+  // weight I(ω)/p_ω is π · scale · irradiance(uv) · A / p_uv.
   std::optional<EmittedRay> sample_emission(Vec2, Vec2 u_dir, const SampledWavelengths& w,
                                             const BoundingSphere&) const override {
     float pdf_uv = 0;
@@ -110,7 +113,7 @@ class ProjectorEmitter final : public Emitter {
   }
 
   std::string to_string() const override {
-    return "projector(irradiance=" + irradiance_->to_string() + ", " + d65_->to_string() + ")";
+    return "projector(irradiance=" + irradiance_->to_string() + ", scale=" + std::to_string(scale_) + ")";
   }
 
  private:
@@ -126,11 +129,11 @@ class ProjectorEmitter final : public Emitter {
     SurfaceInteraction si;
     si.p = position_;
     si.uv = uv;
-    return irradiance_->eval(si, w) * d65_->sample(w);
+    return irradiance_->eval(si, w) * scale_;
   }
 
   std::shared_ptr<const Texture> irradiance_;
-  std::shared_ptr<Spectrum> d65_;
+  float scale_;
   Transform to_world_, to_local_;
   Vec3 position_, axis_;
   ImagePlane plane_;
@@ -143,9 +146,9 @@ class ProjectorEmitter final : public Emitter {
 Plugin<EmitterFactory> projector_emitter_plugin() {
   std::vector<ParameterDoc> docs = {
       {"irradiance", "texture", "required",
-       "the image projected: irradiance on the plane z = 1, read as an emitted spectrum (a bitmap's texels "
-       "upsampled, not times D65), then times D65 · scale"},
-      {"scale", "float", "1", "luminance of the D65 the irradiance is multiplied by, ≥ 0"},
+       "the image projected: irradiance on the plane z = 1 (times π), read as an emitted spectrum (a bitmap's "
+       "texels upsampled, not times D65)"},
+      {"scale", "float", "1", "multiplies the irradiance, ≥ 0"},
       {"to_world", "transform", "identity", "places the pinhole at its origin, projecting along its +z"}};
   for (ParameterDoc& d : field_of_view_docs()) docs.push_back(std::move(d));
   return {"projector",
@@ -174,9 +177,7 @@ Plugin<EmitterFactory> projector_emitter_plugin() {
             if (!(fov.degrees > 0 && fov.degrees < 180))
               node.fail("fov", "must lie in (0, 180) degrees, got " + std::to_string(fov.degrees));
             const ImagePlane plane(float(fov.degrees), fov.axis, res.width, res.height);
-            auto e = std::make_shared<ProjectorEmitter>(std::move(irradiance), make_d65_spectrum(float(scale)), to_world,
-                                                        plane);
-            return e;
+            return std::make_shared<ProjectorEmitter>(std::move(irradiance), float(scale), to_world, plane);
           },
           "A pinhole projecting an image into the scene (Mitsuba 3's projection light, the reciprocal of the "
           "perspective camera).",
