@@ -42,6 +42,8 @@ SCENES = [
     ("orthographic_checker", 4096),
     ("thinlens_spheres", 4096),
     ("cylinder_light", 4096),
+    ("projector_floor", 4096),
+    ("blendbsdf_spheres", 4096),
 ]
 
 

@@ -116,6 +116,8 @@ TEST(BlendBsdf, AMirrorAndADiffuseReflectorKeepTheirEnergy) {
   EXPECT_NEAR(sum / n, 0.8, 4 * 0.2 / std::sqrt(double(n)));
 }
 
+// As a float, a checkerboard's color1 lies on the square at the uv origin (Mitsuba's eval_1,
+// checkerboard.h).
 TEST(BlendBsdf, ATexturedWeightPicksEachBsdfWhereItIsZeroOrOne) {
   const auto b = build(R"(<bsdf type="blendbsdf"><texture name="weight" type="checkerboard">
       <float name="color0" value="0"/><float name="color1" value="1"/></texture>)" +
@@ -123,7 +125,7 @@ TEST(BlendBsdf, ATexturedWeightPicksEachBsdfWhereItIsZeroOrOne) {
   SampledWavelengths w = SampledWavelengths::sample(0.5f);
   const Vec3 wi = direction_at(0.0), wo = direction_at(0.0);
   for (const auto& [uv, rho] : std::vector<std::pair<Vec2, double>>{
-           {Vec2(0.25f, 0.25f), 0.2}, {Vec2(0.75f, 0.25f), 0.9}, {Vec2(0.25f, 0.75f), 0.9}, {Vec2(0.75f, 0.75f), 0.2}}) {
+           {Vec2(0.25f, 0.25f), 0.9}, {Vec2(0.75f, 0.25f), 0.2}, {Vec2(0.25f, 0.75f), 0.2}, {Vec2(0.75f, 0.75f), 0.9}}) {
     SurfaceInteraction si;
     si.uv = uv;
     EXPECT_NEAR(b->eval(si, wi, wo, w)[0], rho / M_PI, 1e-6) << uv.x << ", " << uv.y;

@@ -212,5 +212,40 @@ TEST(PeerImage, CylinderControlsFail) {
   EXPECT_GT(compare_with_peer(kCylinder, {"value=\"0.08\"", "value=\"-0.08\""}), kCylinder.floor_multiple);
 }
 
+// A projector aimed down at an angle onto a floor, casting the four coloured quadrants of a
+// texture (nearest): checks its image mapping (orientation, extent and aspect), the
+// π·scale·t(uv)/(z² cos θ) it delivers, and the texture read as an emitted spectrum without
+// D65 (projector.cpp).
+const PeerCheck kProjector{"projector_floor", 256, 0.01, 2.0};
+TEST(PeerImage, ProjectorOnAFloor) { compare_with_peer(kProjector); }
+
+// Controls: the image mirrored left to right (the bitmap's u flipped) and a field of view 4%
+// wider must fail.
+TEST(PeerImage, ProjectorControlsFail) {
+  EXPECT_GT(compare_with_peer(kProjector, {"<string name=\"filter_type\" value=\"nearest\"/>",
+                                           "<string name=\"filter_type\" value=\"nearest\"/>"
+                                           "<transform name=\"to_uv\"><scale x=\"-1\"/></transform>"}),
+            kProjector.floor_multiple);
+  EXPECT_GT(compare_with_peer(kProjector, {"<float name=\"fov\" value=\"50\"/>", "<float name=\"fov\" value=\"52\"/>"}),
+            kProjector.floor_multiple);
+}
+
+// Two blendbsdf spheres under sky.exr: diffuse and rough gold by a checkerboard weight, rough
+// silver and diffuse by 0.4. Checks the blend's value and sampling against Mitsuba's, and the
+// squares of a checkerboard read as a float (Mitsuba's eval_1, checkerboard.h). A delta
+// component is left to blendbsdf_test's closed form: Mitsuba 3.9.1 loses energy there.
+const PeerCheck kBlend{"blendbsdf_spheres", 256, 0.01, 2.0};
+TEST(PeerImage, BlendedSpheresUnderEnvmap) { compare_with_peer(kBlend); }
+
+// Controls: the constant weight read the other way round (0.6 for 0.4) and the checkerboard's
+// squares swapped (the spectral lookup's order) must fail.
+TEST(PeerImage, BlendControlsFail) {
+  EXPECT_GT(compare_with_peer(kBlend, {"<float name=\"weight\" value=\"0.4\"/>", "<float name=\"weight\" value=\"0.6\"/>"}),
+            kBlend.floor_multiple);
+  EXPECT_GT(compare_with_peer(kBlend, {"<float name=\"color0\" value=\"0.15\"/><float name=\"color1\" value=\"0.85\"/>",
+                                       "<float name=\"color0\" value=\"0.85\"/><float name=\"color1\" value=\"0.15\"/>"}),
+            kBlend.floor_multiple);
+}
+
 }  // namespace
 }  // namespace spectra

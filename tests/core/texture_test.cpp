@@ -133,8 +133,10 @@ TEST(FloatTexture, FloatsCheckerboardsAndRanges) {
       <rgb name="bad" value="0.1, 0.2, 0.3"/></bsdf>)");
   EXPECT_FLOAT_EQ(float_texture(*node, "thickness", 0)->eval_float(at_uv(0.3f, 0.3f)), 350.0f);
   auto t2 = float_texture(*node, "t2", 0, 0, 1000);
-  EXPECT_FLOAT_EQ(t2->eval_float(at_uv(0.25f, 0.25f)), 100.0f);
-  EXPECT_FLOAT_EQ(t2->eval_float(at_uv(0.25f, 0.75f)), 300.0f);
+  // As a float, color1 lies on the squares where u and v fall on the same side of ½ (Mitsuba's
+  // eval_1; as a spectrum those are color0's, checkerboard.h).
+  EXPECT_FLOAT_EQ(t2->eval_float(at_uv(0.25f, 0.25f)), 300.0f);
+  EXPECT_FLOAT_EQ(t2->eval_float(at_uv(0.25f, 0.75f)), 100.0f);
   EXPECT_FLOAT_EQ(float_texture(*node, "missing", 42)->eval_float(at_uv(0, 0)), 42.0f);
   const std::string range = error_of([&] { float_texture(*node, "t2", 0, 0, 200); });
   EXPECT_NE(range.find("tex.xml:2"), std::string::npos) << range;

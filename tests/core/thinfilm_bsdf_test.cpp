@@ -194,12 +194,13 @@ TEST(ThinFilm, AbsorbingFilmIsReciprocalInTransmission) {
 }
 
 // A textured thickness is looked up at the hit: a checkerboard of 0 nm and 500 nm gives no film
-// (R = 0, T = 1 for a free-standing film) on one square and the plate of 500 nm on the other.
+// (R = 0, T = 1 for a free-standing film) on one square and the plate of 500 nm on the other
+// (a float checkerboard has color1 at the uv origin's square, as Mitsuba's eval_1).
 TEST(ThinFilm, TexturedThicknessIsReadAtTheHit) {
   const auto bubble = bsdf_from(R"(<bsdf type="thinfilm"><boolean name="thin_walled" value="true"/>
       <texture name="thickness" type="checkerboard"><float name="color0" value="0"/><float name="color1" value="500"/></texture>
       </bsdf>)");
-  for (const auto& [uv, d] : {std::pair{Vec2(0.25f, 0.25f), 0.0}, std::pair{Vec2(0.75f, 0.25f), 500.0}}) {
+  for (const auto& [uv, d] : {std::pair{Vec2(0.75f, 0.25f), 0.0}, std::pair{Vec2(0.25f, 0.25f), 500.0}}) {
     SurfaceInteraction si;
     si.uv = uv;
     SampledWavelengths w = SampledWavelengths::sample(0.6f);

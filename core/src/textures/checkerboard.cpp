@@ -10,8 +10,8 @@ namespace {
 
 class CheckerboardTexture final : public Texture {
  public:
-  CheckerboardTexture(std::shared_ptr<const Texture> c0, std::shared_ptr<const Texture> c1, UvTransform t)
-      : color0_(std::move(c0)), color1_(std::move(c1)), to_uv_(t) {}
+  CheckerboardTexture(std::shared_ptr<const Texture> c0, std::shared_ptr<const Texture> c1, UvTransform t, bool swapped)
+      : color0_(std::move(c0)), color1_(std::move(c1)), to_uv_(t), swapped_(swapped) {}
 
   SampledSpectrum eval(const SurfaceInteraction& si, const SampledWavelengths& w) const override {
     return pick(si).eval(si, w);
@@ -29,19 +29,20 @@ class CheckerboardTexture final : public Texture {
     const bool upper_u = uv.x - std::floor(uv.x) > 0.5f;
     const bool upper_v = uv.y - std::floor(uv.y) > 0.5f;
     // A NaN uv (degenerate mesh data) compares false on both axes and shows color0.
-    return upper_u == upper_v ? *color0_ : *color1_;
+    return (upper_u == upper_v) != swapped_ ? *color0_ : *color1_;
   }
 
   std::shared_ptr<const Texture> color0_, color1_;
   UvTransform to_uv_;
+  bool swapped_;  // the float role's squares (checkerboard.h)
 };
 
 }  // namespace
 
 std::shared_ptr<const Texture> make_checkerboard_texture(std::shared_ptr<const Texture> color0,
                                                          std::shared_ptr<const Texture> color1,
-                                                         UvTransform to_uv) {
-  return std::make_shared<CheckerboardTexture>(std::move(color0), std::move(color1), to_uv);
+                                                         UvTransform to_uv, bool float_squares_swapped) {
+  return std::make_shared<CheckerboardTexture>(std::move(color0), std::move(color1), to_uv, float_squares_swapped);
 }
 
 Plugin<TextureFactory> checkerboard_texture_plugin() {
@@ -57,7 +58,8 @@ Plugin<TextureFactory> checkerboard_texture_plugin() {
             };
             auto color0 = color("color0", 0.4f), color1 = color("color1", 0.2f);
             return make_checkerboard_texture(std::move(color0), std::move(color1),
-                                             UvTransform::from_transform(node.get_transform("to_uv")));
+                                             UvTransform::from_transform(node.get_transform("to_uv")),
+                                             role == TextureRole::Float);
           },
           "Two values in alternating squares of the (u, v) unit square split in 2 × 2.",
           {{"color0", "spectrum, rgb, float, texture", "0.4", "value on the squares of (0, 0)"},
