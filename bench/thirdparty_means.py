@@ -39,7 +39,8 @@ def mitsuba_render(scene: pathlib.Path, params: dict[str, str], spp: int, varian
     start = time.perf_counter()
     loaded = mi.load_file(str(scene), **params)
     image = mi.render(loaded, spp=spp)
-    rgb = np.asarray(mi.Bitmap(image).convert(mi.Bitmap.PixelFormat.RGB, mi.Struct.Type.Float32, srgb_gamma=False))
+    # The film's colour channels come first; `moment` and AOV integrators append their own.
+    rgb = np.array(image)[:, :, :3]
     seconds = time.perf_counter() - start
     mi.util.write_bitmap(str(out), rgb)
     return rgb, seconds

@@ -28,4 +28,12 @@ class TempFolder {
   std::filesystem::path path_;
 };
 
+// The one TempFolder of a test binary, made on first use and removed at exit; `prefix` names it
+// (the first call's prefix is the one used).
+inline const std::string& binary_temp_folder(const std::string& prefix) {
+  static const TempFolder dir(prefix);
+  static const std::string path = dir.path().string();
+  return path;
+}
+
 }  // namespace spectra::test

@@ -8,7 +8,7 @@
 #include <random>
 
 #include "bsdf_test_helpers.h"
-#include "chi2.h"
+#include "bsdf_chi2.h"
 #include "error_of.h"
 #include "render_helpers.h"
 #include "spectra/scene/plugin_registry.h"
@@ -70,14 +70,7 @@ TEST(BlendBsdf, SamplingFollowsThePdfAndAWrongBlendFails) {
   o.integration_eps = 1e-7;
   o.integration_max_depth = 10;
   const auto chi2 = [&](const Bsdf& sampler, const Bsdf& density, Vec3 wi) {
-    return test::chi2_test(
-        [&](Vec2 u, float u1) -> std::optional<Vec3> {
-          SampledWavelengths w = SampledWavelengths::sample(0.37f);
-          const auto s = sampler.sample(kSi, wi, u1, u, w);
-          if (!s) return std::nullopt;
-          return s->wo;
-        },
-        [&](Vec3 wo) { return double(density.pdf(kSi, wi, wo, SampledWavelengths::sample(0.37f))); }, 300000, o);
+    return test::bsdf_chi2(sampler, density, wi, 300000, o);
   };
   const auto b = build(blend(0.4f, kRoughGold, diffuse(0.5f)));
   for (double theta : {10.0, 50.0, 80.0}) {

@@ -18,11 +18,7 @@
 namespace spectra {
 namespace {
 
-const std::string& folder() {
-  static const test::TempFolder dir("spectra_mesh_attribute_test");
-  static const std::string path = dir.path().string();
-  return path;
-}
+const std::string& folder() { return test::binary_temp_folder("spectra_mesh_attribute_test"); }
 
 // The unit square z = 0 as triangles (0, 1, 2) and (0, 2, 3) of corners (0,0), (1,0), (1,1),
 // (0,1), with a grey `q` and a colour per vertex and a weight per face.

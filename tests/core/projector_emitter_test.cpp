@@ -20,11 +20,7 @@
 namespace spectra {
 namespace {
 
-const std::string& folder() {
-  static const test::TempFolder dir("spectra_projector_test");
-  static const std::string path = dir.path().string();
-  return path;
-}
+const std::string& folder() { return test::binary_temp_folder("spectra_projector_test"); }
 
 // A grey PNG of w × h codes, top row first.
 std::string grey_png(const std::string& name, int w, int h, const std::vector<uint32_t>& codes) {

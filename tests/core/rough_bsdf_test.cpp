@@ -11,6 +11,7 @@
 #include <random>
 
 #include "bsdf_test_helpers.h"
+#include "bsdf_chi2.h"
 #include "chi2.h"
 #include "render_helpers.h"
 #include "spectra/bsdfs/roughconductor.h"
@@ -59,14 +60,7 @@ test::Chi2Options options_for(float alpha_min) {
 }
 
 test::ChiSquareResult bsdf_chi2(const Bsdf& sampler, const Bsdf& density, Vec3 wi, float alpha_min) {
-  return test::chi2_test(
-      [&](Vec2 u, float u1) -> std::optional<Vec3> {
-        SampledWavelengths w = SampledWavelengths::sample(0.37f);
-        const auto s = sampler.sample(kSi, wi, u1, u, w);
-        if (!s) return std::nullopt;
-        return s->wo;
-      },
-      [&](Vec3 wo) { return double(density.pdf(kSi, wi, wo, SampledWavelengths::sample(0.37f))); }, kSamples, options_for(alpha_min));
+  return test::bsdf_chi2(sampler, density, wi, kSamples, options_for(alpha_min));
 }
 
 struct Roughness {

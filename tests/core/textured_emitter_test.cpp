@@ -21,11 +21,7 @@
 namespace spectra {
 namespace {
 
-const std::string& folder() {
-  static const test::TempFolder dir("spectra_textured_emitter_test");
-  static const std::string path = dir.path().string();
-  return path;
-}
+const std::string& folder() { return test::binary_temp_folder("spectra_textured_emitter_test"); }
 
 // A 2 × 2 grey PNG, codes top row first. As Mitsuba's bitmap reads it, v = 0 is the file's top
 // row and u = 0 its left column.
