@@ -57,10 +57,12 @@ void append_node(std::string& out, const SceneNode& node, bool is_root, bool geo
   for (size_t i = 0; i < node.children.size(); ++i) {
     const SceneNode& child = *node.children[i];
     if (geometry_only && is_material(child.category)) continue;
+    // A shapegroup's materials are built with it and shared by its instances: rebuild_materials
+    // keeps the group, so they are part of the key (a sweep over them rebuilds the scene).
     // Declarations at scene level that only materials use.
     if (geometry_only && is_root && (child.category == "texture" || child.category == "spectrum")) continue;
     out += "role=" + (i < node.child_roles.size() ? node.child_roles[i] : std::string()) + ' ';
-    append_node(out, child, false, geometry_only);
+    append_node(out, child, false, geometry_only && node.type != "shapegroup");
   }
   out += "</>";
 }

@@ -5,15 +5,19 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <stdexcept>
 
 #include "spectra/render/integrator.h"
+#include "spectra/shapes/instance.h"
 
 namespace spectra {
 
 struct RenderScene::EmbreeState {
   RTCDevice device = nullptr;
   RTCScene scene = nullptr;
+  // One Embree scene (BVH) per shapegroup, which its instances share.
+  std::map<const ShapeGroup*, RTCScene> prototypes;
   std::string error;
 
   EmbreeState() {
@@ -29,6 +33,7 @@ struct RenderScene::EmbreeState {
     rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_HIGH);
   }
   ~EmbreeState() {
+    for (auto& [group, prototype] : prototypes) rtcReleaseScene(prototype);
     if (scene) rtcReleaseScene(scene);
     if (device) rtcReleaseDevice(device);
   }
@@ -92,10 +97,12 @@ std::unique_ptr<Sampler> make_sampler(const SamplerSettings& s) {
 RenderScene::RenderScene() : embree_(std::make_unique<EmbreeState>()) {}
 RenderScene::~RenderScene() = default;
 
-void RenderScene::add_shape(std::shared_ptr<Shape> shape) {
-  RTCDevice dev = embree_->device;
+namespace {
+
+// The Embree geometry of a mesh or an analytic shape (committed, not attached).
+RTCGeometry new_geometry(RTCDevice dev, const Shape& shape) {
   RTCGeometry geom;
-  if (const TriangleMesh* mesh = shape->mesh()) {
+  if (const TriangleMesh* mesh = shape.mesh()) {
     geom = rtcNewGeometry(dev, RTC_GEOMETRY_TYPE_TRIANGLE);
     // Shared buffers: Embree reads the shape's own arrays (vertex buffers need 16 bytes of
     // padding past the end for SSE loads, hence the copy into a padded buffer).
@@ -109,17 +116,72 @@ void RenderScene::add_shape(std::shared_ptr<Shape> shape) {
   } else {
     geom = rtcNewGeometry(dev, RTC_GEOMETRY_TYPE_USER);
     rtcSetGeometryUserPrimitiveCount(geom, 1);
-    rtcSetGeometryUserData(geom, shape.get());
+    rtcSetGeometryUserData(geom, const_cast<Shape*>(&shape));
     rtcSetGeometryBoundsFunction(geom, analytic_bounds, nullptr);
     rtcSetGeometryIntersectFunction(geom, analytic_intersect);
     rtcSetGeometryOccludedFunction(geom, analytic_occluded);
   }
   rtcCommitGeometry(geom);
+  return geom;
+}
+
+// An Embree instance of `prototype` placed by `to_world` (committed, not attached).
+RTCGeometry new_instance(RTCDevice dev, RTCScene prototype, const Transform& to_world) {
+  RTCGeometry geom = rtcNewGeometry(dev, RTC_GEOMETRY_TYPE_INSTANCE);
+  rtcSetGeometryInstancedScene(geom, prototype);
+  float xfm[12];
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 4; ++c) xfm[4 * r + c] = float(to_world.matrix()[r][c]);
+  rtcSetGeometryTransform(geom, 0, RTC_FORMAT_FLOAT3X4_ROW_MAJOR, xfm);
+  rtcCommitGeometry(geom);
+  return geom;
+}
+
+}  // namespace
+
+void RenderScene::add_shape(std::shared_ptr<Shape> shape) {
+  RTCDevice dev = embree_->device;
+  // A group's Embree scene, made once for all its instances (the group is added before or after
+  // them); its BVH is built by commit(), before the scene's.
+  const auto prototype = [&](const ShapeGroup& group) {
+    RTCScene& p = embree_->prototypes[&group];
+    if (p) return p;
+    p = rtcNewScene(dev);
+    rtcSetSceneBuildQuality(p, RTC_BUILD_QUALITY_HIGH);
+    for (size_t i = 0; i < group.shapes().size(); ++i) {
+      RTCGeometry g = new_geometry(dev, *group.shapes()[i]);
+      if (rtcAttachGeometry(p, g) != i) throw std::logic_error("Embree geometry ids out of step with a group's shapes");
+      rtcReleaseGeometry(g);
+    }
+    return p;  // committed with the scene (commit())
+  };
+  RTCGeometry geom;
+  bool disabled = false;
+  if (const auto* group = dynamic_cast<const ShapeGroup*>(shape.get())) {
+    // The group itself is not rendered: a disabled geometry keeps ids and shapes() in step.
+    geom = new_instance(dev, prototype(*group), Transform());
+    disabled = true;
+  } else if (const auto* instance = dynamic_cast<const InstanceShape*>(shape.get())) {
+    geom = new_instance(dev, prototype(instance->group()), instance->to_world());
+  } else {
+    geom = new_geometry(dev, *shape);
+  }
   const unsigned id = rtcAttachGeometry(embree_->scene, geom);
+  if (disabled) rtcDisableGeometry(geom);
   rtcReleaseGeometry(geom);
   if (id != shapes_.size()) throw std::logic_error("Embree geometry ids out of step with shapes");
   if (shape->emitter) emitters_.push_back(shape->emitter);
   shapes_.push_back(std::move(shape));
+}
+
+// The hit Embree found: a shape of the scene, or (inst_id valid) a group's shape in an instance.
+void RenderScene::complete_hit(const Ray& ray, float t, unsigned inst_id, unsigned geom_id, unsigned prim, Vec2 uv,
+                               SurfaceInteraction& si) const {
+  if (inst_id == RTC_INVALID_GEOMETRY_ID) {
+    shapes_[geom_id]->complete_hit(ray, t, prim, uv, si);
+    return;
+  }
+  static_cast<const InstanceShape&>(*shapes_[inst_id]).complete_child_hit(ray, t, geom_id, prim, uv, si);
 }
 
 void RenderScene::add_emitter(std::shared_ptr<Emitter> emitter) {
@@ -146,13 +208,19 @@ void RenderScene::replace_materials(std::vector<std::shared_ptr<const Bsdf>> bsd
 void RenderScene::commit(const CancelToken* cancel) {
   const auto start = std::chrono::steady_clock::now();
   // Embree asks its progress monitor now and then during the build and stops it when the
-  // monitor returns false (the commit then fails with RTC_ERROR_CANCELLED).
-  rtcSetSceneProgressMonitorFunction(
-      embree_->scene,
-      cancel ? [](void* token, double) { return !static_cast<const CancelToken*>(token)->cancelled(); }
-             : RTCProgressMonitorFunction(nullptr),
-      const_cast<CancelToken*>(cancel));
-  rtcCommitScene(embree_->scene);
+  // monitor returns false (the commit then fails with RTC_ERROR_CANCELLED). The groups' BVHs
+  // come first: their instances' bounds need them.
+  const auto build = [&](RTCScene scene) {
+    if (cancel && cancel->cancelled()) return;
+    rtcSetSceneProgressMonitorFunction(
+        scene,
+        cancel ? [](void* token, double) { return !static_cast<const CancelToken*>(token)->cancelled(); }
+               : RTCProgressMonitorFunction(nullptr),
+        const_cast<CancelToken*>(cancel));
+    rtcCommitScene(scene);
+  };
+  for (auto& [group, prototype] : embree_->prototypes) build(prototype);
+  build(embree_->scene);
   if (cancel && cancel->cancelled()) {
     embree_->error.clear();
     throw Cancelled();
@@ -177,7 +245,7 @@ std::optional<SurfaceInteraction> RenderScene::intersect(const Ray& ray) const {
   rtcIntersect1(embree_->scene, &ctx, &rh);
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
   SurfaceInteraction si;
-  shapes_[rh.hit.geomID]->complete_hit(ray, rh.ray.tfar, rh.hit.primID, Vec2(rh.hit.u, rh.hit.v), si);
+  complete_hit(ray, rh.ray.tfar, rh.hit.instID[0], rh.hit.geomID, rh.hit.primID, Vec2(rh.hit.u, rh.hit.v), si);
   return si;
 }
 
@@ -221,8 +289,8 @@ void RenderScene::intersect_packet(const Ray* rays, const bool* active, std::opt
       hits[i].reset();
       continue;
     }
-    shapes_[rh.hit.geomID[i]]->complete_hit(rays[i], rh.ray.tfar[i], rh.hit.primID[i], Vec2(rh.hit.u[i], rh.hit.v[i]),
-                                            hits[i].emplace());
+    complete_hit(rays[i], rh.ray.tfar[i], rh.hit.instID[0][i], rh.hit.geomID[i], rh.hit.primID[i],
+                 Vec2(rh.hit.u[i], rh.hit.v[i]), hits[i].emplace());
   }
 }
 
@@ -249,8 +317,13 @@ void RenderScene::occluded_packet(const Ray* rays, const bool* active, bool* occ
 
 size_t RenderScene::triangle_count() const {
   size_t n = 0;
-  for (const auto& s : shapes_)
+  for (const auto& s : shapes_) {
     if (s->mesh()) n += s->mesh()->triangle_count();
+    // An instance counts its group's triangles again: what the view holds, not what is stored.
+    if (const auto* instance = dynamic_cast<const InstanceShape*>(s.get()))
+      for (const auto& child : instance->group().shapes())
+        if (child->mesh()) n += child->mesh()->triangle_count();
+  }
   return n;
 }
 

@@ -9,6 +9,7 @@
 #include "spectra/scene/plugin_registry.h"
 #include "spectra/color/spectrum.h"
 #include "spectra/scene/scene_error.h"
+#include "spectra/shapes/instance.h"
 #include "textures/mesh_attribute.h"
 
 namespace spectra {
@@ -50,6 +51,30 @@ class Builder final : public BuildContext {
   }
 
   void warn(const std::string& message) override { warnings_.push_back(message); }
+
+  std::shared_ptr<const ShapeGroup> shape_group(const SceneNode& node) override {
+    auto cached = group_cache_.find(&node);
+    if (cached != group_cache_.end()) return cached->second;
+    std::vector<std::shared_ptr<Shape>> shapes;
+    for (const NodePtr& child : node.children) {
+      if (child->category != "shape")
+        child->fail("", "a shapegroup holds only shapes (each shape's bsdf goes inside it)");
+      if (child->type == "shapegroup" || child->type == "instance")
+        child->fail("", "a shapegroup cannot hold a shapegroup or an instance");
+      child->used = true;
+      std::shared_ptr<Shape> shape = shape_plugins().build(*child, *this);
+      shape->id = child->id;
+      auto [bsdf, emitter] = materials(*child, *shape);
+      if (emitter)
+        child->fail("", "an emitter inside a shapegroup is not supported, as in Mitsuba 3: place the light outside the group");
+      shape->bsdf = std::move(bsdf);
+      shapes.push_back(std::move(shape));
+    }
+    if (shapes.empty()) node.fail("", "a shapegroup needs at least one shape");
+    auto group = std::make_shared<const ShapeGroup>(std::move(shapes));
+    group_cache_[&node] = group;
+    return group;
+  }
 
  private:
   bool rebuilding() const { return rebuilt_ != nullptr; }
@@ -114,14 +139,16 @@ class Builder final : public BuildContext {
     if (rebuilding()) {
       if (shape_index_ >= rebuilt_->shapes().size())
         throw std::invalid_argument("rebuild_materials: the scene has fewer shapes than the description");
-      mark_used_except_materials(node);
+      // A group's materials are part of the geometry key (geometry_key.cpp): unchanged here.
+      if (node.type == "shapegroup") mark_all_used(node);
+      else mark_used_except_materials(node);
       auto [bsdf, emitter] = materials(node, *rebuilt_->shapes()[shape_index_++]);
       bsdfs_.push_back(std::move(bsdf));
       area_emitters_.push_back(emitter);
       if (emitter) emitters_.push_back(std::move(emitter));
       return;
     }
-    std::shared_ptr<Shape> shape = shape_plugins().build(node);
+    std::shared_ptr<Shape> shape = shape_plugins().build(node, *this);
     shape->id = node.id;
     auto [bsdf, emitter] = materials(node, *shape);
     shape->bsdf = std::move(bsdf);
@@ -185,6 +212,12 @@ class Builder final : public BuildContext {
     scene_->sampler = sampler_node ? sampler_plugins().build(*sampler_node, *this) : SamplerSettings{};
   }
 
+  static void mark_all_used(const SceneNode& node) {
+    node.used = true;
+    for (const Property& p : node.properties) p.used = true;
+    for (const NodePtr& child : node.children) mark_all_used(*child);
+  }
+
   static void mark_used_except_materials(const SceneNode& node) {
     node.used = true;
     for (const Property& p : node.properties) p.used = true;
@@ -197,6 +230,7 @@ class Builder final : public BuildContext {
   const CancelToken* cancel_;      // checked before each shape and by the BVH build; may be null
   std::unique_ptr<RenderScene> scene_;   // what build() makes
   std::map<const SceneNode*, std::shared_ptr<const Bsdf>> bsdf_cache_;
+  std::map<const SceneNode*, std::shared_ptr<const ShapeGroup>> group_cache_;
   std::shared_ptr<const Bsdf> default_bsdf_;
   std::vector<std::string> warnings_;
   // What rebuild() gives the scene: per shape, then the scene's emitters in the scene's order.

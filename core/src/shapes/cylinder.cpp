@@ -147,7 +147,7 @@ std::unique_ptr<Shape> make_cylinder_shape(Vec3 p0, Vec3 p1, float radius, bool 
 
 Plugin<ShapeFactory> cylinder_shape_plugin() {
   return {"cylinder",
-          [](const SceneNode& node) -> std::shared_ptr<Shape> {
+          [](const SceneNode& node, BuildContext&) -> std::shared_ptr<Shape> {
             const bool flip = node.get_bool("flip_normals", false);
             const Vec3 p0 = node.get_point("p0", Vec3(0, 0, 0)), p1 = node.get_point("p1", Vec3(0, 0, 1));
             if (!(squared_norm(p1 - p0) > 0)) node.fail("p1", "must differ from p0 (a cylinder needs a length)");

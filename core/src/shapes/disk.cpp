@@ -83,7 +83,7 @@ std::unique_ptr<Shape> make_disk_shape(const Transform& to_world, bool flip_norm
 
 Plugin<ShapeFactory> disk_shape_plugin() {
   return {"disk",
-          [](const SceneNode& node) -> std::shared_ptr<Shape> {
+          [](const SceneNode& node, BuildContext&) -> std::shared_ptr<Shape> {
             const bool flip = node.get_bool("flip_normals", false);
             return make_disk_shape(node.get_transform("to_world"), flip);
           },

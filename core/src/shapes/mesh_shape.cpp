@@ -167,7 +167,7 @@ std::unique_ptr<Shape> make_mesh_shape(TriangleMesh world_mesh, bool flip_normal
 namespace {
 
 // obj, ply and serialized: a triangle mesh read from a file.
-std::shared_ptr<Shape> build_mesh_file_shape(const SceneNode& node) {
+std::shared_ptr<Shape> build_mesh_file_shape(const SceneNode& node, BuildContext&) {
   const bool flip = node.get_bool("flip_normals", false);
   const Transform to_world = node.get_transform("to_world");
   const std::string path = node.get_path("filename");

@@ -52,7 +52,7 @@ TriangleMesh transform_mesh(TriangleMesh mesh, const Transform& to_world) {
 
 Plugin<ShapeFactory> cube_shape_plugin() {
   return {"cube",
-          [](const SceneNode& node) -> std::shared_ptr<Shape> {
+          [](const SceneNode& node, BuildContext&) -> std::shared_ptr<Shape> {
             const bool flip = node.get_bool("flip_normals", false);
             return make_mesh_shape(transform_mesh(make_cube_mesh(), node.get_transform("to_world")), flip, false,
                                    node.describe());

@@ -162,7 +162,7 @@ std::unique_ptr<Shape> make_rectangle_shape(const Transform& to_world, bool flip
 
 Plugin<ShapeFactory> rectangle_shape_plugin() {
   return {"rectangle",
-          [](const SceneNode& node) -> std::shared_ptr<Shape> {
+          [](const SceneNode& node, BuildContext&) -> std::shared_ptr<Shape> {
             const bool flip = node.get_bool("flip_normals", false);
             return make_rectangle_shape(node.get_transform("to_world"), flip, node.describe());
           },

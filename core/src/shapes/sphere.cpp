@@ -137,7 +137,7 @@ std::unique_ptr<Shape> make_sphere_shape(Vec3 center, float radius, bool flip_no
 
 Plugin<ShapeFactory> sphere_shape_plugin() {
   return {"sphere",
-          [](const SceneNode& node) -> std::shared_ptr<Shape> {
+          [](const SceneNode& node, BuildContext&) -> std::shared_ptr<Shape> {
             const bool flip = node.get_bool("flip_normals", false);
             const Transform to_world = node.get_transform("to_world");
             const Vec3 center = node.get_point("center", Vec3(0, 0, 0));

@@ -74,6 +74,9 @@ class RenderScene {
   std::string geometry_key;
 
  private:
+  void complete_hit(const Ray& ray, float t, unsigned inst_id, unsigned geom_id, unsigned prim, Vec2 uv,
+                    SurfaceInteraction& si) const;
+
   struct EmbreeState;
   std::unique_ptr<EmbreeState> embree_;
   std::vector<std::shared_ptr<Shape>> shapes_;

@@ -24,6 +24,7 @@ class FresnelTerm;
 class Integrator;
 class Camera;
 class Shape;
+class ShapeGroup;
 class Spectrum;
 class Texture;
 struct FilmSettings;
@@ -108,6 +109,11 @@ class BuildContext {
   virtual ~BuildContext() = default;
   // A nested or referenced BSDF, built once however many shapes use it.
   virtual std::shared_ptr<const Bsdf> bsdf(const SceneNode& node) = 0;
+  // A `shapegroup` node's shapes with their materials, built once however many instances use it.
+  // Contexts that build no scene (a test's BSDF builder) refuse it.
+  virtual std::shared_ptr<const ShapeGroup> shape_group(const SceneNode& node) {
+    node.fail("", "a shapegroup is built only within a scene");
+  }
   // Accepted-but-ignored input, with its file:line (RenderScene::warnings).
   virtual void warn(const std::string& message) = 0;
 };
@@ -122,7 +128,7 @@ using BsdfFactory = std::function<std::shared_ptr<const Bsdf>(const SceneNode&, 
 using CoatedBaseFactory = std::function<std::unique_ptr<Bsdf>(const SceneNode&, std::shared_ptr<const FresnelTerm>)>;
 // `shape` is the shape an emitter is nested in, or null at scene level.
 using EmitterFactory = std::function<std::shared_ptr<Emitter>(const SceneNode&, const Shape* shape, BuildContext&)>;
-using ShapeFactory = std::function<std::shared_ptr<Shape>(const SceneNode&)>;
+using ShapeFactory = std::function<std::shared_ptr<Shape>(const SceneNode&, BuildContext&)>;
 using TextureFactory = std::function<std::shared_ptr<const Texture>(const SceneNode&, TextureRole)>;
 using SpectrumFactory = std::function<std::shared_ptr<Spectrum>(const SceneNode&, SpectrumRole)>;
 using SensorFactory = std::function<std::unique_ptr<Camera>(const SceneNode&, const FilmSettings&)>;

@@ -58,6 +58,9 @@ std::string shape_name(const RenderScene& scene, int shape) {
 OnePassDecision decide_one_pass(const std::vector<SceneDescription>& points) {
   if (points.empty()) return no("the sweep has no points");
   if (points.size() == 1) return {true, "a single point"};
+  for (const auto& child : points[0].root->children)
+    if (child->category == "shape" && child->type == "shapegroup")
+      return no("the scene has a shapegroup, whose shapes the one-pass sweep does not follow, so each point renders on its own");
   const std::string key = geometry_key(points[0]);
   const std::vector<std::string> files = referenced_files(points[0]);
   for (size_t k = 1; k < points.size(); ++k) {

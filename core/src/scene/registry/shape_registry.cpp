@@ -12,6 +12,8 @@ Plugin<ShapeFactory> cube_shape_plugin();
 Plugin<ShapeFactory> disk_shape_plugin();
 Plugin<ShapeFactory> sphere_shape_plugin();
 Plugin<ShapeFactory> cylinder_shape_plugin();
+Plugin<ShapeFactory> shapegroup_shape_plugin();
+Plugin<ShapeFactory> instance_shape_plugin();
 
 const PluginRegistry<ShapeFactory>& shape_plugins() {
   static const PluginRegistry<ShapeFactory> registry("shape", {
@@ -22,7 +24,9 @@ const PluginRegistry<ShapeFactory>& shape_plugins() {
       cube_shape_plugin(),
       disk_shape_plugin(),
       sphere_shape_plugin(),
-      cylinder_shape_plugin()});
+      cylinder_shape_plugin(),
+      shapegroup_shape_plugin(),
+      instance_shape_plugin()});
   return registry;
 }
 
