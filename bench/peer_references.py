@@ -44,6 +44,7 @@ SCENES = [
     ("cylinder_light", 4096),
     ("projector_floor", 4096),
     ("blendbsdf_spheres", 4096),
+    ("bumpmap_plane", 4096),
 ]
 
 

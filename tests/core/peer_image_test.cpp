@@ -247,5 +247,18 @@ TEST(PeerImage, BlendControlsFail) {
             kBlend.floor_multiple);
 }
 
+// A bump-mapped floor (diffuse) and sphere (rough plastic) under a low point light: checks the
+// tilted normal, from the height's uv gradient (its scale and sign) and each surface's ∂p/∂u,
+// ∂p/∂v.
+const PeerCheck kBump{"bumpmap_plane", 256, 0.01, 2.0};
+TEST(PeerImage, BumpMappedFloorAndSphere) { compare_with_peer(kBump); }
+
+// Controls: the floor's bumps inverted (scale −0.05) and twice as high must fail.
+TEST(PeerImage, BumpControlsFail) {
+  const std::string scale = "<float name=\"scale\" value=\"0.05\"/>";
+  EXPECT_GT(compare_with_peer(kBump, {scale, "<float name=\"scale\" value=\"-0.05\"/>"}), kBump.floor_multiple);
+  EXPECT_GT(compare_with_peer(kBump, {scale, "<float name=\"scale\" value=\"0.1\"/>"}), kBump.floor_multiple);
+}
+
 }  // namespace
 }  // namespace spectra

@@ -181,9 +181,9 @@ class Builder final : public BuildContext {
     return {bsdf_built, emitter};
   }
 
-  // Every mesh_attribute texture under a shape's BSDF must find its attribute on that shape
-  // (a BSDF may be shared by shapes with and without it), so that a render never reads a
-  // missing one.
+  // Every mesh_attribute texture under a shape's BSDF must find its attribute on that shape,
+  // and a bumpmap the shape's uv derivatives (a BSDF may be shared by shapes with and without
+  // them), so that a render never reads what is missing.
   static void check_mesh_attributes(const SceneNode& bsdf_node, const SceneNode& shape_node, const Shape& shape) {
     std::vector<const SceneNode*> stack = {&bsdf_node};
     std::set<const SceneNode*> seen;
@@ -191,6 +191,10 @@ class Builder final : public BuildContext {
       const SceneNode* n = stack.back();
       stack.pop_back();
       if (!seen.insert(n).second) continue;
+      if (n->category == "bsdf" && n->type == "bumpmap" && !shape.has_uv_derivatives())
+        throw SceneError(n->loc, "bsdf 'bumpmap' needs the surface's uv derivatives, which " + shape.to_string() +
+                                     " does not give (meshes and spheres do); used by the " + shape_node.describe() +
+                                     " at " + shape_node.loc.to_string());
       if (n->category == "texture" && n->type == "mesh_attribute") {
         const std::string problem = mesh_attribute_problem(*n, shape);
         if (!problem.empty())

@@ -53,6 +53,19 @@ class SphereShape final : public Shape {
 
   float surface_area() const override { return 4.0f * kPi * r_ * r_; }
 
+  // Of Mitsuba's u = φ/2π, v = θ/π: ∂p/∂u = 2π r sin θ (−sin φ, cos φ, 0),
+  // ∂p/∂v = π r (cos θ cos φ, cos θ sin φ, −sin θ).
+  bool has_uv_derivatives() const override { return true; }
+  bool uv_derivatives(const SurfaceInteraction& si, Vec3& dp_du, Vec3& dp_dv) const override {
+    const Vec3 n = (si.p - c_) / r_;
+    const float sin_theta = std::sqrt(std::max(0.0f, 1.0f - n.z * n.z));
+    if (!(sin_theta > 1e-6f)) return false;  // the poles: φ is undefined
+    const float cos_phi = n.x / sin_theta, sin_phi = n.y / sin_theta;
+    dp_du = Vec3(-sin_phi, cos_phi, 0.0f) * (2 * kPi * r_ * sin_theta);
+    dp_dv = Vec3(n.z * cos_phi, n.z * sin_phi, -sin_theta) * (kPi * r_);
+    return true;
+  }
+
   ShapeSample sample_position(Vec2 u) const override {
     const Vec3 n = warp::square_to_uniform_sphere(u);
     return {c_ + n * r_, flip_ ? -n : n, 1.0f / surface_area()};

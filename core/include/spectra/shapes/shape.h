@@ -53,6 +53,13 @@ class Shape {
   // The surface at a point a sampling routine drew (position, normals, uv), for emitters whose
   // radiance is a texture. The default knows only the point and its normal (uv 0).
   virtual void surface_at(const ShapeSample& s, SurfaceInteraction& si) const;
+  // ∂p/∂u and ∂p/∂v (world space) at the hit `si`, for bump mapping. The default serves every
+  // shape with a mesh(): per triangle, from its positions and uvs (or the barycentric uv of a
+  // mesh without them). False where the shape has no such parameterisation.
+  virtual bool uv_derivatives(const SurfaceInteraction& si, Vec3& dp_du, Vec3& dp_dv) const;
+  // Whether uv_derivatives() serves this shape at all (the scene builder refuses a bump map on
+  // a shape without them).
+  virtual bool has_uv_derivatives() const { return mesh() != nullptr; }
 
   virtual std::string to_string() const = 0;
 

@@ -33,6 +33,10 @@ class Texture {
  public:
   virtual ~Texture() = default;
   virtual TexelResolution resolution() const { return {}; }
+  // ∂/∂u and ∂/∂v of eval_float at si.uv (per unit of uv), for bump maps (Mitsuba's
+  // eval_1_grad). The default takes central differences a hundredth of a texel wide, which is
+  // exact inside a bilinear cell and for the constant pieces of nearest or procedural textures.
+  virtual Vec2 eval_float_gradient(const SurfaceInteraction& si) const;
   virtual SampledSpectrum eval(const SurfaceInteraction& si, const SampledWavelengths& w) const = 0;
   virtual float eval_float(const SurfaceInteraction& si) const = 0;
   virtual float min_value() const = 0;

@@ -12,6 +12,7 @@ namespace spectra {
 Plugin<BsdfFactory> diffuse_plugin();
 Plugin<BsdfFactory> twosided_plugin();
 Plugin<BsdfFactory> blendbsdf_plugin();
+Plugin<BsdfFactory> bumpmap_plugin();
 Plugin<BsdfFactory> conductor_plugin();
 Plugin<BsdfFactory> roughconductor_plugin();
 Plugin<BsdfFactory> dielectric_plugin();
@@ -31,6 +32,7 @@ const PluginRegistry<BsdfFactory>& bsdf_plugins() {
       diffuse_plugin(),
       twosided_plugin(),
       blendbsdf_plugin(),
+      bumpmap_plugin(),
       conductor_plugin(),
       roughconductor_plugin(),
       dielectric_plugin(),
