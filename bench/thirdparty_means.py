@@ -46,8 +46,9 @@ def mitsuba_render(scene: pathlib.Path, params: dict[str, str], spp: int, varian
     return rgb, seconds
 
 
-def spectra_render(binary: str, scene: pathlib.Path, root: str, params: dict[str, str], spp: int, out: pathlib.Path):
-    args = [binary, "render", str(scene), "--spp", str(spp), "-o", str(out)]
+def spectra_render(binary: str, scene: pathlib.Path, root: str, params: dict[str, str], spp: int, out: pathlib.Path,
+                   extra: list[str]):
+    args = [binary, "render", str(scene), "--spp", str(spp), "-o", str(out)] + extra
     if root:
         args += ["--root", root]
     for k, v in params.items():
@@ -69,11 +70,15 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--variant", default="llvm_ad_spectral")
     ap.add_argument("--spectra", default="build-test/service/spectra")
     ap.add_argument("--out-dir", type=pathlib.Path, default=pathlib.Path("out/thirdparty"))
+    ap.add_argument("--spectra-flag", action="append", default=[], metavar="FLAG=VALUE",
+                    help="an option for spectra alone, e.g. --spectra-flag=--max-image-texels=40000000")
     a = ap.parse_args(argv)
     params = dict(d.split("=", 1) for d in a.defines)
     a.out_dir.mkdir(parents=True, exist_ok=True)
     stem = a.scene.stem
-    ours, ours_s, summary = spectra_render(a.spectra, a.scene, a.root, params, a.spp, a.out_dir / f"{stem}_spectra.exr")
+    extra = [part for flag in a.spectra_flag for part in flag.split("=", 1)]
+    ours, ours_s, summary = spectra_render(a.spectra, a.scene, a.root, params, a.spp, a.out_dir / f"{stem}_spectra.exr",
+                                           extra)
     peer, peer_s = mitsuba_render(a.scene, params, a.spp, a.variant, a.out_dir / f"{stem}_mitsuba.exr")
     if ours.shape != peer.shape:
         sys.exit(f"image sizes differ: spectra {ours.shape}, Mitsuba {peer.shape}")

@@ -5,6 +5,7 @@
 
 #include "cli_args.h"
 #include "commands.h"
+#include "server/input_limit_flags.h"
 #include "server/sweep.h"
 #include "spectra/render/integrator.h"
 #include "spectra/render/one_pass_sweep.h"
@@ -21,6 +22,7 @@ int info_command(int argc, char** argv) {
   std::string root_dir;  // --root: the folder the scene's files may come from; "": the scene's
   std::vector<SweepArg> axes;  // --sweep: say how the sweep would run
   bool zip = false;
+  InputLimits limits;  // the defaults, or what the input limit flags set
   while (!args.done()) {
     const std::string a = args.next();
     if (a == "--sweep") axes.push_back(parse_sweep_arg(args.value_of(a)));
@@ -28,12 +30,14 @@ int info_command(int argc, char** argv) {
     else if (a == "-D") defines.insert(parse_define(args.value_of(a)));
     else if (a.rfind("-D", 0) == 0 && a.size() > 2) defines.insert(parse_define(a.substr(2)));
     else if (a == "--root") root_dir = args.value_of(a);
+    else if (const service::InputLimitFlag* f = service::find_input_limit_flag(a))
+      f->set(limits, parse_integer(a, args.value_of(a), f->min, f->max));
     else if (!a.empty() && a[0] == '-') throw UsageError("unknown option '" + a + "'");
     else if (scene_path.empty()) scene_path = a;
     else throw UsageError("more than one scene given");
   }
   if (scene_path.empty()) throw UsageError("no scene file given");
-  const SceneDescription desc = load_scene_description(scene_path, defines, root_dir);
+  const SceneDescription desc = load_scene_description(scene_path, defines, root_dir, limits);
   for (const std::string& w : desc.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
 
   // Count plugins by category and type from the description, before building. A node declared

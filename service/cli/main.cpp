@@ -21,6 +21,7 @@ const char* kUsage =
     "                 [--exposure STOPS] [--timeout SECONDS] [--token-file FILE] [--tls-ca PEM]\n"
     "                 [--root DIR] -o DIR\n"
     "  (--root DIR: the folder the scene's files may come from; default the scene's folder)\n"
+    "  (render without --sweep, and info, also take serve's input limit flags, --max-image-texels N ...)\n"
     "  spectra optics [--ambient N] [--layer N[,K]:THICKNESS_NM]... --substrate N[,K]\n"
     "                 [--angle DEG] --lambda START:STOP:STEP   (CSV of R and T, s and p)\n"
     "  spectra serve [--listen 127.0.0.1:50051] [--results DIR] [-t THREADS] [--parallel-points N]\n"

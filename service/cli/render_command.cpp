@@ -8,6 +8,7 @@
 #include "output_file.h"
 #include "progress_bar.h"
 #include "render_sweep.h"
+#include "server/input_limit_flags.h"
 #include "server/render_record.h"
 #include "spectra/render/film.h"
 #include "spectra/render/image.h"
@@ -48,6 +49,8 @@ int render_command(int argc, char** argv) {
   std::string root_dir;  // --root: the folder the scene's files may come from; "": the scene's
   RenderSweepOptions sweep;  // with --sweep: -o names a folder
   bool max_film_bytes_given = false;
+  InputLimits limits;  // the defaults, or what the input limit flags set
+  bool limits_given = false;
   while (!args.done()) {
     const std::string a = args.next();
     if (a == "--sweep") {
@@ -75,6 +78,10 @@ int render_command(int argc, char** argv) {
       out_path = args.value_of(a);
     } else if (a == "--root") {
       root_dir = args.value_of(a);
+    } else if (const service::InputLimitFlag* f = service::find_input_limit_flag(a); f) {
+      // The serve command's input limits, for a local scene that needs more (a large texture).
+      f->set(limits, parse_integer(a, args.value_of(a), f->min, f->max));
+      limits_given = true;
     } else if (!a.empty() && a[0] == '-') {
       throw UsageError("unknown option '" + a + "'");
     } else if (scene_path.empty()) {
@@ -84,6 +91,7 @@ int render_command(int argc, char** argv) {
     }
   }
   if (scene_path.empty()) throw UsageError("no scene file given");
+  if (limits_given && !sweep.axes.empty()) throw UsageError("the input limit flags go with a single render, not --sweep");
   if (sweep.axes.empty() && (sweep.zip || max_film_bytes_given))
     throw UsageError("--zip and --max-film-bytes go with --sweep");
   if (!sweep.axes.empty()) {
@@ -107,7 +115,7 @@ int render_command(int argc, char** argv) {
   using Clock = std::chrono::steady_clock;
   const auto seconds_since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
   auto phase = Clock::now();
-  const SceneDescription desc = load_scene_description(scene_path, defines, root_dir);
+  const SceneDescription desc = load_scene_description(scene_path, defines, root_dir, limits);
   const double load_seconds = seconds_since(phase);
   for (const std::string& w : desc.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
   phase = Clock::now();
