@@ -185,6 +185,23 @@ TEST(Cli, MitsubaHelloRendersUnderItsRoot) {
   EXPECT_NE(r.output.find("0 NaN/Inf samples"), std::string::npos) << r.output;
 }
 
+// render and info take serve's input limit flags: a 16 x 16 texture (256 texels) is refused
+// under --max-image-texels 100, naming the limit, and loads without it.
+TEST(Cli, InputLimitFlagsBoundALocalScene) {
+  std::filesystem::copy_file(kScenes + "/../tests/data/textures/quadrants_16x16.jpg", temp_dir() + "/q.jpg",
+                             std::filesystem::copy_options::overwrite_existing);
+  const std::string scene = write_file("limits.xml", R"(<scene version="3.0.0"><sensor type="perspective"/>
+<shape type="sphere"><bsdf type="diffuse"><texture name="reflectance" type="bitmap">
+<string name="filename" value="q.jpg"/></texture></bsdf></shape></scene>)");
+  EXPECT_EQ(run("info " + scene).exit_code, 0);
+  for (const std::string& output : std::vector<std::string>{"", " -o " + temp_dir() + "/limits.exr"}) {
+    const std::string command = output.empty() ? "info " : "render ";
+    const CliRun r = run(command + scene + " --max-image-texels 100" + output);
+    EXPECT_EQ(r.exit_code, 2) << command << r.output;
+    EXPECT_NE(r.output.find("max_image_texels = 100"), std::string::npos) << r.output;
+  }
+}
+
 TEST(Cli, InfoListsParametersPluginsAndCounts) {
   const CliRun r = run("info " + kScenes + "/cbox.xml");
   ASSERT_EQ(r.exit_code, 0) << r.output;
