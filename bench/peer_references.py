@@ -45,6 +45,7 @@ SCENES = [
     ("projector_floor", 4096),
     ("blendbsdf_spheres", 4096),
     ("bumpmap_plane", 4096),
+    ("mask_plane", 4096),
 ]
 
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "spectra/bsdfs/bsdf.h"
+#include "spectra/scene/plugin_registry.h"
 #include "spectra/scene/scene_description.h"
 #include "spectra/math/vector.h"
 
@@ -46,6 +47,18 @@ inline const SceneNode& bsdf_node(const std::string& bsdf_xml) {
   static std::vector<SceneDescription> keep;  // nodes live as long as their description
   keep.push_back(parse_scene_description("<scene version=\"3.0.0\">" + bsdf_xml + "</scene>", "inline.xml"));
   return *keep.back().root->children.at(0);
+}
+
+// A <bsdf> written inline, with its nested ones, built by the plugin registry as the scene
+// builder builds it.
+class InlineBsdfs final : public BuildContext {
+ public:
+  std::shared_ptr<const Bsdf> bsdf(const SceneNode& node) override { return bsdf_plugins().find(node.type)->build(node, *this); }
+  void warn(const std::string&) override {}
+};
+inline std::shared_ptr<const Bsdf> build_bsdf(const std::string& bsdf_xml) {
+  InlineBsdfs context;
+  return context.bsdf(bsdf_node(bsdf_xml));
 }
 
 // Directional albedo ∫ f |cos θo| dωo of a glossy BSDF as its mean sample weight (stratified over

@@ -19,18 +19,7 @@ namespace {
 using test::bsdf_node;
 using test::direction_at;
 
-// Builds a <bsdf> written inline with its nested ones, as the scene builder does.
-class NestedBsdfs final : public BuildContext {
- public:
-  std::shared_ptr<const Bsdf> bsdf(const SceneNode& node) override {
-    return bsdf_plugins().find(node.type)->build(node, *this);
-  }
-  void warn(const std::string&) override {}
-};
-std::shared_ptr<const Bsdf> build(const std::string& xml) {
-  NestedBsdfs context;
-  return context.bsdf(bsdf_node(xml));
-}
+std::shared_ptr<const Bsdf> build(const std::string& xml) { return test::build_bsdf(xml); }
 
 std::string blend(float weight, const std::string& first, const std::string& second) {
   return R"(<bsdf type="blendbsdf"><float name="weight" value=")" + std::to_string(weight) + R"("/>)" + first + second +

@@ -260,5 +260,20 @@ TEST(PeerImage, BumpControlsFail) {
   EXPECT_GT(compare_with_peer(kBump, {scale, "<float name=\"scale\" value=\"0.1\"/>"}), kBump.floor_multiple);
 }
 
+// A masked two-sided diffuse plane (checkerboard opacity 1 and 0.25) in front of a wall: checks
+// the pass-through, the opacity's lookup (a float checkerboard's squares) and the shadow it casts.
+const PeerCheck kMask{"mask_plane", 256, 0.01, 2.0};
+TEST(PeerImage, MaskedPlane) { compare_with_peer(kMask); }
+
+// Controls: the open squares opaque (1 for 0.25) and the opacity read as one minus itself must
+// fail.
+TEST(PeerImage, MaskControlsFail) {
+  const std::string squares = "<float name=\"color0\" value=\"1\"/><float name=\"color1\" value=\"0.25\"/>";
+  EXPECT_GT(compare_with_peer(kMask, {squares, "<float name=\"color0\" value=\"1\"/><float name=\"color1\" value=\"1\"/>"}),
+            kMask.floor_multiple);
+  EXPECT_GT(compare_with_peer(kMask, {squares, "<float name=\"color0\" value=\"0\"/><float name=\"color1\" value=\"0.75\"/>"}),
+            kMask.floor_multiple);
+}
+
 }  // namespace
 }  // namespace spectra

@@ -9,7 +9,6 @@
 // delta contribution is Σ P_c · weight_c, as it should be.
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include "spectra/bsdfs/bsdf.h"
 #include "spectra/scene/plugin_registry.h"
@@ -86,14 +85,7 @@ Plugin<BsdfFactory> blendbsdf_plugin() {
               node.fail("", "needs exactly two nested bsdfs, got " + std::to_string(children.size()));
             if (!node.has("weight") && !node.child_named("weight"))
               node.fail("weight", "is required: the blend weight in [0, 1] (0 gives the first bsdf, 1 the second)");
-            // A mesh attribute's values are known only on its shape (its bounds are infinite);
-            // it is clamped to [0, 1] where read, as Mitsuba does. Known bounds must lie inside.
-            auto weight = float_texture(node, "weight", 0.5f);
-            const float lo = weight->min_value(), hi = weight->max_value();
-            const bool known = !(lo == -std::numeric_limits<float>::infinity() && hi == std::numeric_limits<float>::infinity());
-            if (known && !(lo >= 0 && hi <= 1))
-              node.fail("weight", "takes values in [" + std::to_string(lo) + ", " + std::to_string(hi) +
-                                      "], outside the allowed [0, 1]");
+            auto weight = unit_weight_texture(node, "weight", 0.5f);
             return std::make_shared<BlendBsdf>(std::move(weight), context.bsdf(*children[0]), context.bsdf(*children[1]));
           },
           "A linear blend of two BSDFs, (1 − weight) · first + weight · second.",

@@ -1,5 +1,6 @@
 #include "spectra/textures/spectrum_property.h"
 
+#include <limits>
 #include <cmath>
 #include <cstdio>
 
@@ -186,6 +187,15 @@ std::shared_ptr<const Texture> float_texture(const SceneNode& node, const std::s
   if (!(lo >= min_allowed) || !(hi <= max_allowed))
     throw SceneError(loc, node.describe() + ": parameter '" + name + "' takes values in " + range_text(lo, hi) +
                               ", outside the allowed " + range_text(min_allowed, max_allowed));
+  return texture;
+}
+
+std::shared_ptr<const Texture> unit_weight_texture(const SceneNode& node, const std::string& name, float def) {
+  auto texture = float_texture(node, name, def);
+  const float lo = texture->min_value(), hi = texture->max_value();
+  const bool known = !(lo == -std::numeric_limits<float>::infinity() && hi == std::numeric_limits<float>::infinity());
+  if (known && !(lo >= 0 && hi <= 1))
+    node.fail(name, "takes values in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], outside the allowed [0, 1]");
   return texture;
 }
 

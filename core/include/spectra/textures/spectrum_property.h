@@ -52,6 +52,10 @@ std::shared_ptr<const Texture> float_texture(const SceneNode& node, const std::s
                                              float default_value,
                                              float min_allowed = -std::numeric_limits<float>::infinity(),
                                              float max_allowed = std::numeric_limits<float>::infinity());
+// A weight in [0, 1] (blendbsdf's weight, mask's opacity): float_texture's forms, refused by
+// name when its bounds are known and leave [0, 1]; a mesh_attribute's (known only on its shape)
+// is let through for the consumer to clamp where it reads it, as Mitsuba clamps.
+std::shared_ptr<const Texture> unit_weight_texture(const SceneNode& node, const std::string& name, float default_value);
 // A comma-separated list of finite numbers in a string parameter (Mitsuba's `irregular` and
 // `regular` spectra, also read for tabulated indices of refraction); SceneError naming the
 // parameter and the item otherwise.

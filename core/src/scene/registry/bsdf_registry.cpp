@@ -13,6 +13,7 @@ Plugin<BsdfFactory> diffuse_plugin();
 Plugin<BsdfFactory> twosided_plugin();
 Plugin<BsdfFactory> blendbsdf_plugin();
 Plugin<BsdfFactory> bumpmap_plugin();
+Plugin<BsdfFactory> mask_plugin();
 Plugin<BsdfFactory> conductor_plugin();
 Plugin<BsdfFactory> roughconductor_plugin();
 Plugin<BsdfFactory> dielectric_plugin();
@@ -33,6 +34,7 @@ const PluginRegistry<BsdfFactory>& bsdf_plugins() {
       twosided_plugin(),
       blendbsdf_plugin(),
       bumpmap_plugin(),
+      mask_plugin(),
       conductor_plugin(),
       roughconductor_plugin(),
       dielectric_plugin(),
